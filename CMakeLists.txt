@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.20)
+project(stegnav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+option(STEGNAV_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenCVParts REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(embree 3.12 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(TBB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# One library per pipeline stage; its links say which stages it may use.
+function(stegnav_stage_library stage)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/*.cpp)
+  add_library(stegnav_${stage} STATIC ${sources})
+  target_include_directories(stegnav_${stage} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endfunction()
+
+# The version string recorded in results: project version plus git revision.
+execute_process(COMMAND git rev-parse --short HEAD
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE STEGNAV_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT STEGNAV_GIT_REVISION)
+  set(STEGNAV_GIT_REVISION "unknown")
+endif()
+
+stegnav_stage_library(core)
+target_link_libraries(stegnav_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+                                   PRIVATE OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+target_compile_definitions(stegnav_core PRIVATE
+  STEGNAV_VERSION="${PROJECT_VERSION}" STEGNAV_GIT_REVISION="${STEGNAV_GIT_REVISION}")
+
+stegnav_stage_library(scene)
+target_link_libraries(stegnav_scene PUBLIC stegnav_core)
+
+stegnav_stage_library(sim)
+target_link_libraries(stegnav_sim PUBLIC stegnav_scene stegnav_core
+                                  PRIVATE embree assimp::assimp TBB::tbb PkgConfig::OSMESA)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(stegnav ${cli_sources})
+target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(stegnav PRIVATE stegnav_sim stegnav_scene stegnav_core)
+
+if(STEGNAV_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_library(stegnav_test_main STATIC tests/test_main.cpp)
+  target_link_libraries(stegnav_test_main PUBLIC Catch2::Catch2)
+  file(GLOB_RECURSE support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
+  add_library(stegnav_test_support STATIC ${support_sources})
+  target_include_directories(stegnav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(stegnav_test_support PUBLIC stegnav_scene stegnav_core Catch2::Catch2)
+  target_compile_definitions(stegnav_test_support PUBLIC
+    STEGNAV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    STEGNAV_BINARY="$<TARGET_FILE:stegnav>")
+
+  # One test executable per stage; every TEST_CASE becomes one ctest test.
+  function(stegnav_stage_tests stage)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${stage}/*_test.cpp)
+    if(NOT sources)
+      return()
+    endif()
+    add_executable(test_${stage} ${sources})
+    target_link_libraries(test_${stage} PRIVATE stegnav_test_main stegnav_test_support ${ARGN})
+    add_dependencies(test_${stage} stegnav)
+    catch_discover_tests(test_${stage} TEST_PREFIX "${stage}: "
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                         PROPERTIES TIMEOUT 600)
+  endfunction()
+  stegnav_stage_tests(core stegnav_core)
+  stegnav_stage_tests(scene stegnav_scene)
+  stegnav_stage_tests(sim stegnav_sim)
+  stegnav_stage_tests(cli stegnav_sim)
+endif()

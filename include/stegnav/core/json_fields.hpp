@@ -1,0 +1,75 @@
+#pragma once
+// Reading plain config structs from JSON with strict checking: a field of the
+// wrong type, out of its range, or not known to the struct is a stegnav::Error
+// naming the file and the field, e.g.
+//   "configs/eval.json: camera.hfov_deg = 0: must be in (0, 180)".
+#include <nlohmann/json.hpp>
+
+#include <set>
+#include <string>
+
+#include "stegnav/core/error.hpp"
+
+namespace stegnav {
+
+// Parses a JSON file; throws naming the file on a missing file or bad syntax.
+nlohmann::json read_json_file(const std::string& path);
+// Writes JSON (indented) atomically: a temporary file renamed over `path`.
+void write_json_file(const std::string& path, const nlohmann::json& value);
+
+class JsonFields {
+ public:
+  // `source` names the file (or "--flag") in messages; `prefix` is the dotted
+  // path of this object inside it ("" at the top level).
+  JsonFields(const nlohmann::json& object, std::string source, std::string prefix = "");
+
+  // Reads `key` into *value when present; keeps the default otherwise.
+  template <typename T>
+  void read(const char* key, T* value) {
+    const nlohmann::json* field = take(key);
+    if (field == nullptr) return;
+    try {
+      *value = field->get<T>();
+    } catch (const nlohmann::json::exception&) {
+      throw Error(cat(where(key), ": expected ", type_name<T>(), ", got ", field->dump()));
+    }
+  }
+
+  // As read(), then checks `valid(*value)`; `requirement` completes the
+  // message "must be ...".
+  template <typename T, typename Valid>
+  void read(const char* key, T* value, Valid valid, const char* requirement) {
+    read(key, value);
+    if (!valid(*value)) {
+      throw Error(cat(where(key), " = ", nlohmann::json(*value).dump(), ": must be ", requirement));
+    }
+  }
+
+  bool has(const char* key) const { return object_.contains(key); }
+  // The nested object `key` (an empty object when absent).
+  JsonFields object(const char* key);
+  // Throws for the first field that no read() or object() asked for.
+  void finish() const;
+
+  std::string where(const std::string& key) const;
+  const std::string& source() const { return source_; }
+
+ private:
+  const nlohmann::json* take(const char* key);
+  template <typename T>
+  static const char* type_name() {
+    if constexpr (std::is_same_v<T, bool>) return "a boolean";
+    else if constexpr (std::is_integral_v<T>) return "an integer";
+    else if constexpr (std::is_floating_point_v<T>) return "a number";
+    else if constexpr (std::is_same_v<T, std::string>) return "a string";
+    else return "a value of another type";
+  }
+
+  const nlohmann::json& object_;
+  std::string source_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+  static const nlohmann::json kEmptyObject;
+};
+
+}  // namespace stegnav

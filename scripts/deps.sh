@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages stegnav builds against, when any is missing.
+# Runs `apt-get update` first (a fresh machine has no package lists).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libembree-dev libassimp-dev libosmesa6-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  liboctomap-dev libeigen3-dev nlohmann-json3-dev libcurl4-openssl-dev
+  catch2 libtbb-dev zlib1g-dev
+)
+# extra groups: deps.sh [extra ...]; see the README
+for extra in "$@"; do
+  case "$extra" in
+    *) packages+=("$extra") ;;
+  esac
+done
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+echo "deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,48 @@
+#pragma once
+// A small command-line parser for the subcommands: options are "--name value"
+// or "--name=value" and boolean "--flag"; anything left over is an error.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stegnav/core/geometry.hpp"
+
+namespace stegnav::cli {
+
+class Args {
+ public:
+  // `command` names the subcommand in messages ("stegnav render").
+  Args(std::string command, const std::vector<std::string>& args);
+
+  // True when the flag is present (and consumes it).
+  bool flag(const std::string& name);
+  std::optional<std::string> value(const std::string& name);
+  std::string required(const std::string& name);
+  // All values of a repeatable option, in order.
+  std::vector<std::string> values(const std::string& name);
+  // Arguments not starting with "--"; call after every value() so option
+  // values are not taken for positionals.
+  std::vector<std::string> positionals();
+
+  double number(const std::string& name, double fallback);
+  int integer(const std::string& name, int fallback);
+  // "x,y,z" in metres.
+  Vec3f vec3(const std::string& name);
+
+  // Throws naming the first argument nobody asked for.
+  void finish() const;
+
+ private:
+  struct Item {
+    std::string text;
+    bool used = false;
+  };
+  std::string command_;
+  std::vector<Item> items_;
+};
+
+double parse_number(const std::string& text, const std::string& what);
+Vec3f parse_vec3(const std::string& text, const std::string& what);
+
+}  // namespace stegnav::cli

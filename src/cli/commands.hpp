@@ -1,0 +1,17 @@
+#pragma once
+// The subcommands of the stegnav binary. Each takes the arguments after its
+// name, prints its own --help, and returns the process exit code; bad input
+// is a stegnav::Error, which main() prints as one line and exits with 1.
+#include <string>
+#include <vector>
+
+namespace stegnav::cli {
+
+using Arguments = std::vector<std::string>;
+
+int run_render(const Arguments& args);
+int run_geodesic(const Arguments& args);
+int run_navgrid(const Arguments& args);
+int run_bench(const Arguments& args);
+
+}  // namespace stegnav::cli

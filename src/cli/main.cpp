@@ -1,0 +1,59 @@
+// stegnav: a headless benchmark harness for embodied navigation.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "stegnav/core/error.hpp"
+#include "stegnav/core/version.hpp"
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const stegnav::cli::Arguments&);
+};
+
+const Command kCommands[] = {
+    {"render", "render RGB, depth and instance images of a scene from a camera pose", stegnav::cli::run_render},
+    {"geodesic", "geodesic distance between two points on the navigable grid", stegnav::cli::run_geodesic},
+    {"navgrid", "top-down picture of the navigable grid and its islands", stegnav::cli::run_navgrid},
+    {"bench", "benchmarks (bench render: frames/s of the renderers)", stegnav::cli::run_bench},
+};
+
+void print_usage() {
+  std::printf("stegnav %s: headless benchmark harness for embodied navigation\n\n", stegnav::version_string().c_str());
+  std::printf("usage: stegnav <command> [options]   (stegnav <command> --help for its options)\n\ncommands:\n");
+  for (const Command& command : kCommands) std::printf("  %-14s %s\n", command.name, command.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    print_usage();
+    return argc < 2 ? 2 : 0;
+  }
+  if (std::string(argv[1]) == "--version") {
+    std::printf("stegnav %s\n", stegnav::version_string().c_str());
+    return 0;
+  }
+  const std::string name = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  for (const Command& command : kCommands) {
+    if (name != command.name) continue;
+    try {
+      return command.run(args);
+    } catch (const stegnav::Error& e) {
+      std::fprintf(stderr, "stegnav %s: error: %s\n", command.name, e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "stegnav %s: internal error: %s\n", command.name, e.what());
+      return 3;
+    }
+  }
+  std::fprintf(stderr, "stegnav: unknown command '%s' (see stegnav --help)\n", name.c_str());
+  return 2;
+}

@@ -1,0 +1,69 @@
+#include "stegnav/core/json_fields.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace stegnav {
+
+const nlohmann::json JsonFields::kEmptyObject = nlohmann::json::object();
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(cat(path, ": cannot open file"));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(cat(path, ": invalid JSON at byte ", e.byte, ": ", e.what()));
+  }
+}
+
+void write_json_file(const std::string& path, const nlohmann::json& value) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(cat(path, ": cannot open for writing"));
+    out << value.dump(2) << '\n';
+    out.flush();
+    if (!out) throw Error(cat(path, ": write failed (disk full?)"));
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    throw Error(cat(path, ": cannot replace file"));
+  }
+}
+
+JsonFields::JsonFields(const nlohmann::json& object, std::string source, std::string prefix)
+    : object_(object.is_null() ? kEmptyObject : object),
+      source_(std::move(source)),
+      prefix_(std::move(prefix)) {
+  if (!object_.is_object()) {
+    throw Error(cat(source_, ": ", prefix_.empty() ? std::string("top level") : prefix_,
+                    ": expected an object, got ", object_.dump()));
+  }
+}
+
+std::string JsonFields::where(const std::string& key) const {
+  return cat(source_, ": ", prefix_.empty() ? key : prefix_ + "." + key);
+}
+
+const nlohmann::json* JsonFields::take(const char* key) {
+  seen_.insert(key);
+  auto it = object_.find(key);
+  return it == object_.end() ? nullptr : &*it;
+}
+
+JsonFields JsonFields::object(const char* key) {
+  const nlohmann::json* field = take(key);
+  const std::string path = prefix_.empty() ? std::string(key) : prefix_ + "." + key;
+  return JsonFields(field == nullptr ? kEmptyObject : *field, source_, path);
+}
+
+void JsonFields::finish() const {
+  for (auto it = object_.begin(); it != object_.end(); ++it) {
+    if (seen_.count(it.key()) == 0) throw Error(cat(where(it.key()), ": unknown field"));
+  }
+}
+
+}  // namespace stegnav
