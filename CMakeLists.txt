@@ -44,8 +44,9 @@ endif()
 stegnav_stage_library(core)
 target_link_libraries(stegnav_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
                                    PRIVATE OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
-target_compile_definitions(stegnav_core PRIVATE
-  STEGNAV_VERSION="${PROJECT_VERSION}" STEGNAV_GIT_REVISION="${STEGNAV_GIT_REVISION}")
+# only version.cpp sees the revision, so a new commit recompiles one file
+set_source_files_properties(src/core/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "STEGNAV_VERSION=\"${PROJECT_VERSION}\";STEGNAV_GIT_REVISION=\"${STEGNAV_GIT_REVISION}\"")
 
 stegnav_stage_library(scene)
 target_link_libraries(stegnav_scene PUBLIC stegnav_core)
@@ -81,7 +82,6 @@ if(STEGNAV_BUILD_TESTS)
     endif()
     add_executable(test_${stage} ${sources})
     target_link_libraries(test_${stage} PRIVATE stegnav_test_main stegnav_test_support ${ARGN})
-    add_dependencies(test_${stage} stegnav)
     catch_discover_tests(test_${stage} TEST_PREFIX "${stage}: "
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                          PROPERTIES TIMEOUT 600)
@@ -90,4 +90,13 @@ if(STEGNAV_BUILD_TESTS)
   stegnav_stage_tests(scene stegnav_scene)
   stegnav_stage_tests(sim stegnav_sim)
   stegnav_stage_tests(cli stegnav_sim)
+  if(TARGET test_cli)
+    add_dependencies(test_cli stegnav)
+  endif()
+endif()
+
+# Benchmark helpers (the figures themselves are in benchmarks/README.md).
+if(STEGNAV_BUILD_TESTS)
+  add_executable(write_bench_scene benchmarks/write_bench_scene.cpp)
+  target_link_libraries(write_bench_scene PRIVATE stegnav_test_support)
 endif()

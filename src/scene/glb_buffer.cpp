@@ -51,6 +51,13 @@ int GlbBuffer::add_vec3(const std::vector<Vec3f>& values) {
   return add_float_accessor(values.empty() ? nullptr : values[0].data(), values.size(), 3, "VEC3");
 }
 
+int GlbBuffer::add_rgb_as_rgba(const std::vector<Vec3f>& colors) {
+  std::vector<float> rgba;
+  rgba.reserve(4 * colors.size());
+  for (const Vec3f& c : colors) rgba.insert(rgba.end(), {c.x(), c.y(), c.z(), 1.0f});
+  return add_float_accessor(rgba.data(), colors.size(), 4, "VEC4");
+}
+
 int GlbBuffer::add_vec3_with_bounds(const std::vector<Vec3f>& values) {
   const int accessor = add_vec3(values);
   Vec3f low = values[0], high = values[0];

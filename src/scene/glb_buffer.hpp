@@ -32,6 +32,8 @@ class GlbBuffer {
   // stored little-endian whatever the host.
   int add_vec2(const std::vector<Vec2f>& values);
   int add_vec3(const std::vector<Vec3f>& values);
+  // RGB colours as VEC4 with alpha 1 (importers default a missing alpha to 0).
+  int add_rgb_as_rgba(const std::vector<Vec3f>& colors);
   // As add_vec3, with the component-wise min and max that POSITION requires.
   int add_vec3_with_bounds(const std::vector<Vec3f>& values);
   int add_indices(const std::vector<std::uint32_t>& values);

@@ -87,7 +87,9 @@ json primitive_json(const TriangleMesh& mesh, const Primitive& primitive, bool t
   attributes["POSITION"] = buffer->add_vec3_with_bounds(positions);
   attributes["NORMAL"] = buffer->add_vec3(vertex_normals(positions, primitive.indices));
   if (textured) attributes["TEXCOORD_0"] = buffer->add_vec2(gather(mesh.uvs, primitive.mesh_vertex));
-  if (colored) attributes["COLOR_0"] = buffer->add_vec3(gather(mesh.colors, primitive.mesh_vertex));
+  if (colored) {
+    attributes["COLOR_0"] = buffer->add_rgb_as_rgba(gather(mesh.colors, primitive.mesh_vertex));
+  }
   return {{"attributes", attributes},
           {"indices", buffer->add_indices(primitive.indices)},
           {"material", primitive.material},

@@ -83,11 +83,11 @@ bool is_hex(std::string_view text) {
 }
 
 std::uint32_t parse_id(const LineReader& reader, std::string_view text) {
-  if (!is_decimal(text) || text.size() > 10) {
-    reader.fail(cat("id '", text, "' is not a positive integer"));
+  if (!is_decimal(text)) reader.fail(cat("id '", text, "' is not a positive integer"));
+  if (text.size() > 10 || std::stoull(std::string(text)) > std::numeric_limits<std::uint32_t>::max()) {
+    reader.fail(cat("id ", text, " is too large"));
   }
   const unsigned long long id = std::stoull(std::string(text));
-  if (id > std::numeric_limits<std::uint32_t>::max()) reader.fail(cat("id ", text, " is too large"));
   if (id == 0) reader.fail("id 0 is reserved for 'no instance'");
   return static_cast<std::uint32_t>(id);
 }
@@ -101,9 +101,8 @@ std::uint32_t parse_color(const LineReader& reader, std::string_view text) {
 
 int parse_region(const LineReader& reader, std::string_view text) {
   const std::string_view digits = (!text.empty() && text[0] == '-') ? text.substr(1) : text;
-  if (!is_decimal(digits) || digits.size() > 9) {
-    reader.fail(cat("region id '", text, "' is not an integer"));
-  }
+  if (!is_decimal(digits)) reader.fail(cat("region id '", text, "' is not an integer"));
+  if (digits.size() > 9) reader.fail(cat("region id ", text, " is out of range"));
   return std::stoi(std::string(text));
 }
 

@@ -4,7 +4,7 @@
 // in index order, triangles in mesh order). Each primitive keeps only the
 // vertices its triangles use and has POSITION (with min/max), NORMAL
 // (area-weighted vertex normals of the primitive's triangles), TEXCOORD_0 and
-// COLOR_0 (FLOAT VEC3) when present, and UNSIGNED_INT indices. Materials are
+// COLOR_0 (FLOAT VEC4, alpha 1) when present, and UNSIGNED_INT indices. Materials are
 // PBR with baseColorFactor = base_color (alpha 1), metallic 0, roughness 1;
 // textures are PNGs embedded in the binary chunk, sampled with REPEAT wrap.
 // Output is byte-deterministic: the same mesh always gives the same bytes.
