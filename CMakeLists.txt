@@ -48,17 +48,19 @@ target_link_libraries(stegnav_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_
 set_source_files_properties(src/core/version.cpp PROPERTIES COMPILE_DEFINITIONS
   "STEGNAV_VERSION=\"${PROJECT_VERSION}\";STEGNAV_GIT_REVISION=\"${STEGNAV_GIT_REVISION}\"")
 
-stegnav_stage_library(scene)
-target_link_libraries(stegnav_scene PUBLIC stegnav_core)
-
+# sim reads HM3D-format scenes; scene writes them and checks what it writes
+# with the simulator (navigable grid, rendering), so scene links sim.
 stegnav_stage_library(sim)
-target_link_libraries(stegnav_sim PUBLIC stegnav_scene stegnav_core
+target_link_libraries(stegnav_sim PUBLIC stegnav_core
                                   PRIVATE embree assimp::assimp TBB::tbb PkgConfig::OSMESA)
+
+stegnav_stage_library(scene)
+target_link_libraries(stegnav_scene PUBLIC stegnav_sim stegnav_core)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(stegnav ${cli_sources})
 target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(stegnav PRIVATE stegnav_sim stegnav_scene stegnav_core)
+target_link_libraries(stegnav PRIVATE stegnav_scene stegnav_sim stegnav_core)
 
 if(STEGNAV_BUILD_TESTS)
   enable_testing()
@@ -69,7 +71,7 @@ if(STEGNAV_BUILD_TESTS)
   file(GLOB_RECURSE support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
   add_library(stegnav_test_support STATIC ${support_sources})
   target_include_directories(stegnav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  target_link_libraries(stegnav_test_support PUBLIC stegnav_scene stegnav_core Catch2::Catch2)
+  target_link_libraries(stegnav_test_support PUBLIC stegnav_scene stegnav_sim stegnav_core Catch2::Catch2)
   target_compile_definitions(stegnav_test_support PUBLIC
     STEGNAV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     STEGNAV_BINARY="$<TARGET_FILE:stegnav>")

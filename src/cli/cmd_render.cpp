@@ -40,7 +40,7 @@ nlohmann::json visible_instances(const sim::SceneAsset& scene, const InstanceIma
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& [id, count] : pixels) {
-    const scene::SemanticObject* object = scene.semantics.find(id);
+    const sim::SemanticObject* object = scene.semantics.find(id);
     list.push_back({{"id", id}, {"category", object ? object->category : "unknown"}, {"pixels", count}});
   }
   return list;

@@ -74,7 +74,7 @@ bool nearest_callback(RTCPointQueryFunctionArguments* args) {
 }  // namespace
 
 std::vector<std::uint32_t> semantic_triangle_ids(const TriangleMesh& semantic_mesh,
-                                                 const scene::SemanticAnnotations& annotations) {
+                                                 const sim::SemanticAnnotations& annotations) {
   std::vector<std::uint32_t> ids(semantic_mesh.triangle_count(), 0);
   if (semantic_mesh.colors.empty()) return ids;
   for (size_t t = 0; t < ids.size(); ++t) {

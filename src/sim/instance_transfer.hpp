@@ -6,14 +6,14 @@
 #include <vector>
 
 #include "stegnav/core/mesh.hpp"
-#include "stegnav/scene/semantic_txt.hpp"
+#include "stegnav/sim/semantic_txt.hpp"
 
 namespace stegnav::sim {
 
 // Instance id of each semantic-mesh triangle, from its vertex colours (the
 // colour most of its three vertices carry) looked up in the annotations.
 std::vector<std::uint32_t> semantic_triangle_ids(const TriangleMesh& semantic_mesh,
-                                                 const scene::SemanticAnnotations& annotations);
+                                                 const sim::SemanticAnnotations& annotations);
 
 // For each render triangle, the id of the semantic triangle with the same
 // centroid (exact match to 1 mm), else of the nearest semantic triangle to its

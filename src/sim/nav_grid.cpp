@@ -61,6 +61,12 @@ NavNodeId NavGrid::node_at(const Vec3f& p_m, double vertical_tolerance_m) const 
 }
 
 NavNodeId NavGrid::snap(const Vec3f& p_m, double max_distance_m, double vertical_tolerance_m) const {
+  // the cell containing p has the nearest centre of all (and agrees with node_at)
+  const NavNodeId here = node_at(p_m, vertical_tolerance_m);
+  if (here != kNoNavNode) {
+    const Vec3f centre = position_of(here);
+    if (Vec2f(centre.x() - p_m.x(), centre.z() - p_m.z()).norm() <= max_distance_m) return here;
+  }
   const double cell = config_.cell_size_m;
   const double u = (p_m.x() - origin_xz_.x()) / cell;
   const double w = (p_m.z() - origin_xz_.y()) / cell;

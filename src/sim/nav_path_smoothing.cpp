@@ -9,6 +9,7 @@ namespace {
 
 constexpr int kMaxPasses = 64;
 constexpr int kSlideSteps[] = {16, 8, 4, 2, 1};  // pattern-search step sizes (in cells)
+constexpr double kInsetCells = 1e-3;  // sub-cell corner positions stay this far inside the cell
 
 struct Waypoint {
   NavNodeId node = kNoNavNode;  // kNoNavNode: an end outside the grid, joined to the next by the snap
@@ -142,6 +143,27 @@ class Smoother {
           }
         }
       }
+    }
+    // then within its own cell: the corners and edge midpoints (inset), so a
+    // corner can touch the edge of the navigable cells, which lies half a
+    // cell beyond their centres like the true free-space boundary does
+    const double inset_m = (0.5 - kInsetCells) * grid_.config().cell_size_m;
+    const Vec3f middle = grid_.position_of(corner->node);
+    Waypoint best_inside = *corner;
+    for (int k = 0; k < 8; ++k) {
+      const Waypoint candidate{corner->node,
+                               middle + Vec3f(static_cast<float>(inset_m * NavGrid::kNeighborDx[k]), 0.0f,
+                                              static_cast<float>(inset_m * NavGrid::kNeighborDz[k])),
+                               false};
+      const double total = length(before, candidate) + length(candidate, after);
+      if (total < best - 1e-7 && visible(before, candidate) && visible(candidate, after)) {
+        best_inside = candidate;
+        best = total;
+      }
+    }
+    if (best_inside.pos_m != corner->pos_m) {
+      *corner = best_inside;
+      moved = true;
     }
     return moved;
   }

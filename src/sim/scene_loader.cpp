@@ -49,7 +49,7 @@ SceneAssetPtr load_scene(const std::string& path, const SceneLoadOptions& option
                       " but not ", have_txt ? glb : txt));
     }
     if (have_txt) {
-      asset->semantics = scene::read_semantic_txt(txt);
+      asset->semantics = sim::read_semantic_txt(txt);
       const TriangleMesh semantic_mesh = load_mesh(glb, /*load_textures=*/false);
       if (semantic_mesh.colors.empty()) throw Error(cat(glb, ": semantic mesh has no vertex colours (COLOR_0)"));
       const auto semantic_ids = semantic_triangle_ids(semantic_mesh, asset->semantics);

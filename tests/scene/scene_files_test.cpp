@@ -23,7 +23,7 @@ std::uint32_t rgb_key(const Vec3f& c) {
 TEST_CASE("scene files: HM3D layout with an instance colour per semantic triangle", "[scene][support]") {
   const TempDir dir;
   const TriangleMesh room = make_room(4.0f, 3.0f, 2.5f, 0.1f);
-  const scene::SemanticAnnotations annotations = make_annotations({"floor", "wall"});
+  const sim::SemanticAnnotations annotations = make_annotations({"floor", "wall"});
   // floor -> 1, walls -> 2, ceiling -> 0 (unknown)
   const std::vector<std::uint32_t> instances = instances_by_material(room, {1, 2});
   const std::string glb = write_hm3d_scene(dir.path("scenes"), "room", room, instances, annotations);
@@ -31,7 +31,7 @@ TEST_CASE("scene files: HM3D layout with an instance colour per semantic triangl
   REQUIRE(std::filesystem::exists(dir.path("scenes/room.semantic.glb")));
   REQUIRE(std::filesystem::exists(dir.path("scenes/room.semantic.txt")));
 
-  const scene::SemanticAnnotations read_back = scene::read_semantic_txt(dir.path("scenes/room.semantic.txt"));
+  const sim::SemanticAnnotations read_back = sim::read_semantic_txt(dir.path("scenes/room.semantic.txt"));
   CHECK(read_back.objects().size() == 2);
   CHECK(read_back.find(2)->category == "wall");
 
@@ -54,7 +54,7 @@ TEST_CASE("scene files: HM3D layout with an instance colour per semantic triangl
 
 TEST_CASE("scene files: the semantic mesh keeps triangle order and drops textures", "[scene][support]") {
   const TriangleMesh quad = make_textured_quad();
-  const scene::SemanticAnnotations annotations = make_annotations({"painting"});
+  const sim::SemanticAnnotations annotations = make_annotations({"painting"});
   const TriangleMesh semantic = make_semantic_mesh(quad, {1, 0}, annotations);
   semantic.validate("semantic quad");
   CHECK(semantic.textures.empty());
@@ -69,19 +69,19 @@ TEST_CASE("scene files: the semantic mesh keeps triangle order and drops texture
 
 TEST_CASE("scene files: bad instance lists are errors", "[scene][support]") {
   const TriangleMesh quad = make_textured_quad();
-  const scene::SemanticAnnotations annotations = make_annotations({"painting"});
+  const sim::SemanticAnnotations annotations = make_annotations({"painting"});
   CHECK_THROWS_WITH(make_semantic_mesh(quad, {1}, annotations),
                     "semantic mesh: 1 instance ids for 2 triangles");
   CHECK_THROWS_WITH(make_semantic_mesh(quad, {1, 5}, annotations),
                     "semantic mesh: instance 5 is not annotated");
-  const scene::SemanticAnnotations black({{1, 0x000000, "void", -1}});
+  const sim::SemanticAnnotations black({{1, 0x000000, "void", -1}});
   CHECK_THROWS_AS(make_semantic_mesh(quad, {1, 1}, black), Error);
 }
 
 TEST_CASE("scene files: generated annotation colours are distinct and not black", "[scene][support]") {
   const std::vector<std::string> categories(5000, "thing");
-  const scene::SemanticAnnotations annotations = make_annotations(categories);  // throws on a clash
-  for (const scene::SemanticObject& object : annotations.objects()) CHECK(object.color_rgb != 0);
+  const sim::SemanticAnnotations annotations = make_annotations(categories);  // throws on a clash
+  for (const sim::SemanticObject& object : annotations.objects()) CHECK(object.color_rgb != 0);
   CHECK(annotations.objects().back().id == 5000);
 }
 

@@ -169,6 +169,7 @@ TEST_CASE("geodesic: error table for docs/navigation.md", "[.][measure]") {
     const Vec3f s = test::l_corridor_start_m(spec, 0.5f), g = test::l_corridor_goal_m(spec, 0.5f);
     const double expected = test::l_corridor_geodesic_m(spec, s, g, r), measured = *planner.distance(s, g);
     const double grid_m = planner.distance_field(s)[grid->node_at(g)];
+    for (const Vec3f& p : planner.shortest_path(s, g)) std::printf("DEBUG (%.4f, %.4f)\n", p.x(), p.z());
     std::printf("| L corridor W=%.1f A=%.0f B=%.0f | %.4f | %.4f (grid %.4f) | %+.2f%% (grid %+.2f%%) |\n",
                 spec.width_m, spec.arm_x_m, spec.arm_z_m, expected, measured, grid_m,
                 100.0 * (measured / expected - 1.0), 100.0 * (grid_m / expected - 1.0));

@@ -204,7 +204,7 @@ TEST_CASE("osmesa: the headlight darkens surfaces seen at a slant", "[sim]") {
   }
 }
 
-TEST_CASE("osmesa: min_depth_m lets rays through near surfaces; past max_depth_m depth reads 0", "[sim]") {
+TEST_CASE("osmesa: min_depth_m lets rays through near surfaces, past max_depth_m depth reads 0", "[sim]") {
   TriangleMesh mesh = facing_square(Vec3f(0.0f, 0.0f, -0.3f), Vec3f::UnitZ(), 4.0f);  // near screen
   mesh.append(facing_square(Vec3f(0.0f, 0.0f, -2.0f), Vec3f::UnitZ(), 40.0f));       // wall
   mesh.append(facing_square(Vec3f(0.0f, 0.0f, -20.0f), Vec3f::UnitZ(), 400.0f));     // far wall
@@ -268,7 +268,7 @@ TEST_CASE("osmesa: a bad render config is an error naming the field", "[sim]") {
 namespace stegnav::sim {
 
 // Hidden (run with "[bench]"): frames per second on about 300k triangles.
-TEST_CASE("osmesa: frame rate on a 300k-triangle scene", "[.][sim][bench]") {
+TEST_CASE("osmesa: frame rate on a 300k-triangle scene", "[.][bench]") {
   const RayCasterPtr caster = caster_for(test::make_tessellated_scene(300000));
   WARN(caster->scene().mesh.triangle_count() << " triangles");
   for (const RendererKind kind : {RendererKind::osmesa, RendererKind::embree}) {

@@ -66,34 +66,11 @@ Agreement compare(const Frame& embree, const Frame& osmesa) {
   return a;
 }
 
-}  // namespace
-
-TEST_CASE("renderer parity: Embree and OSMesa agree on depth and instances", "[sim]") {
-  const TriangleMesh room = make_furnished_room();
-  std::vector<std::uint32_t> instance_of_material(room.materials.size());
-  std::vector<std::string> categories;
-  for (size_t m = 0; m < room.materials.size(); ++m) {
-    instance_of_material[m] = static_cast<std::uint32_t>(m + 1);
-    categories.push_back(room.materials[m].name);
-  }
-  test::TempDir dir("stegnav-parity");
-  const std::string path = test::write_hm3d_scene(dir.root(), "room", room,
-                                                  test::instances_by_material(room, instance_of_material),
-                                                  test::make_annotations(categories));
-  const SceneAssetPtr scene = load_scene(path);
-  REQUIRE(scene->triangle_instance.size() == scene->mesh.triangle_count());
-  REQUIRE(scene->mesh.textures.size() == 1);
-  const auto caster = std::make_shared<RayCaster>(scene);
+// Renders every pose with both renderers and checks that, of the pixels hit
+// by both, at least 99 % agree within 1 cm in depth and exactly in instance.
+void check_parity(const RayCasterPtr& caster, const std::vector<Pose>& poses) {
   auto embree = make_renderer(RendererKind::embree, caster);
   auto osmesa = make_renderer(RendererKind::osmesa, caster);
-
-  const std::vector<Pose> poses = {
-      {Vec3f(0.0f, 1.25f, 1.8f), 0.0, 0.0, 90.0},       // towards the table and the picture
-      {Vec3f(0.8f, 1.25f, 1.2f), 40.0, -30.0, 90.0},    // down onto the table
-      {Vec3f(-1.0f, 1.0f, -0.5f), -120.0, 10.0, 120.0}, // wide, towards the bed
-      {Vec3f(0.5f, 1.6f, -1.5f), 170.0, -30.0, 120.0},  // wide and down, towards the cabinet
-      {Vec3f(-2.5f, 0.6f, 0.0f), -80.0, -5.0, 79.0},    // low, across the room
-  };
   Camera camera;
   camera.intrinsics.width_px = 256;
   camera.intrinsics.height_px = 192;
@@ -115,6 +92,49 @@ TEST_CASE("renderer parity: Embree and OSMesa agree on depth and instances", "[s
     CHECK(agreement.share() >= 0.99);
     CHECK(agreement.one_hit < agreement.pixels / 100);
   }
+}
+
+}  // namespace
+
+TEST_CASE("renderer parity: Embree and OSMesa agree on depth and instances", "[sim]") {
+  const TriangleMesh room = make_furnished_room();
+  std::vector<std::uint32_t> instance_of_material(room.materials.size());
+  std::vector<std::string> categories;
+  for (size_t m = 0; m < room.materials.size(); ++m) {
+    instance_of_material[m] = static_cast<std::uint32_t>(m + 1);
+    categories.push_back(room.materials[m].name);
+  }
+  test::TempDir dir("stegnav-parity");
+  const std::string path = test::write_hm3d_scene(dir.root(), "room", room,
+                                                  test::instances_by_material(room, instance_of_material),
+                                                  test::make_annotations(categories));
+  const SceneAssetPtr scene = load_scene(path);
+  REQUIRE(scene->triangle_instance.size() == scene->mesh.triangle_count());
+  REQUIRE(scene->mesh.textures.size() == 1);
+  const auto caster = std::make_shared<RayCaster>(scene);
+
+  check_parity(caster, {
+      {Vec3f(0.0f, 1.25f, 1.8f), 0.0, 0.0, 90.0},       // towards the table and the picture
+      {Vec3f(0.8f, 1.25f, 1.2f), 40.0, -30.0, 90.0},    // down onto the table
+      {Vec3f(-1.0f, 1.0f, -0.5f), -120.0, 10.0, 120.0}, // wide, towards the bed
+      {Vec3f(0.5f, 1.6f, -1.5f), 170.0, -30.0, 120.0},  // wide and down, towards the cabinet
+      {Vec3f(-2.5f, 0.6f, 0.0f), -80.0, -5.0, 79.0},    // low, across the room
+  });
+}
+
+TEST_CASE("renderer parity: on many small triangles, and with most of the scene out of view", "[sim]") {
+  // 16 finely tessellated spheres in a room, one instance per material
+  auto asset = std::make_shared<SceneAsset>();
+  asset->name = "tessellated";
+  asset->mesh = test::make_tessellated_scene(60000);
+  asset->triangle_instance = test::instances_by_material(asset->mesh, {1, 2, 3, 4, 5, 6, 7});
+  asset->bounds = asset->mesh.bounds();
+  check_parity(std::make_shared<RayCaster>(asset), {
+      {Vec3f(0.0f, 1.25f, 3.6f), 0.0, -15.0, 90.0},    // over all the spheres
+      {Vec3f(0.0f, 1.25f, 3.6f), 180.0, 0.0, 90.0},    // at the wall behind: spheres culled
+      {Vec3f(-3.5f, 2.5f, -3.5f), -135.0, -30.0, 120.0},  // from a top corner, wide
+      {Vec3f(2.0f, 0.6f, 0.0f), 90.0, 0.0, 60.0},      // level with the sphere centres
+  });
 }
 
 }  // namespace stegnav::sim

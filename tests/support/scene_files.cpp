@@ -15,9 +15,9 @@ Vec3f color_of(std::uint32_t rgb) {
 }
 
 // Colour of an instance: its annotation's, black for 0.
-std::uint32_t instance_color(std::uint32_t instance, const scene::SemanticAnnotations& annotations) {
+std::uint32_t instance_color(std::uint32_t instance, const sim::SemanticAnnotations& annotations) {
   if (instance == 0) return 0;
-  const scene::SemanticObject* object = annotations.find(instance);
+  const sim::SemanticObject* object = annotations.find(instance);
   if (object == nullptr) throw Error(cat("semantic mesh: instance ", instance, " is not annotated"));
   return object->color_rgb;
 }
@@ -26,13 +26,13 @@ std::uint32_t instance_color(std::uint32_t instance, const scene::SemanticAnnota
 
 TriangleMesh make_semantic_mesh(const TriangleMesh& render_mesh,
                                 const std::vector<std::uint32_t>& triangle_instance,
-                                const scene::SemanticAnnotations& annotations) {
+                                const sim::SemanticAnnotations& annotations) {
   render_mesh.validate("semantic mesh");
   if (triangle_instance.size() != render_mesh.triangle_count()) {
     throw Error(cat("semantic mesh: ", triangle_instance.size(), " instance ids for ",
                     render_mesh.triangle_count(), " triangles"));
   }
-  for (const scene::SemanticObject& object : annotations.objects()) {
+  for (const sim::SemanticObject& object : annotations.objects()) {
     if (object.color_rgb == 0) {
       throw Error(cat("semantic mesh: id ", object.id, " uses black, reserved for instance 0"));
     }
@@ -56,7 +56,7 @@ TriangleMesh make_semantic_mesh(const TriangleMesh& render_mesh,
 std::string write_hm3d_scene(const std::string& dir, const std::string& name,
                              const TriangleMesh& render_mesh,
                              const std::vector<std::uint32_t>& triangle_instance,
-                             const scene::SemanticAnnotations& annotations) {
+                             const sim::SemanticAnnotations& annotations) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw Error(cat(dir, ": cannot create directory: ", error.message()));
@@ -66,21 +66,21 @@ std::string write_hm3d_scene(const std::string& dir, const std::string& name,
   scene::GlbWriteOptions semantic_options;
   semantic_options.write_textures = false;
   scene::write_glb(base + ".semantic.glb", semantic, semantic_options);
-  scene::write_semantic_txt(base + ".semantic.txt", annotations);
+  sim::write_semantic_txt(base + ".semantic.txt", annotations);
   return base + ".glb";
 }
 
-scene::SemanticAnnotations make_annotations(const std::vector<std::string>& categories) {
-  std::vector<scene::SemanticObject> objects;
+sim::SemanticAnnotations make_annotations(const std::vector<std::string>& categories) {
+  std::vector<sim::SemanticObject> objects;
   for (size_t i = 0; i < categories.size(); ++i) {
-    scene::SemanticObject object;
+    sim::SemanticObject object;
     object.id = static_cast<std::uint32_t>(i + 1);
     // an odd multiplier is a bijection mod 2^24: distinct and never black for ids < 2^24
     object.color_rgb = (object.id * 0x9E3779u) & 0xFFFFFFu;
     object.category = categories[i];
     objects.push_back(object);
   }
-  return scene::SemanticAnnotations(std::move(objects));
+  return sim::SemanticAnnotations(std::move(objects));
 }
 
 std::vector<std::uint32_t> instances_by_material(const TriangleMesh& mesh,

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "stegnav/core/mesh.hpp"
-#include "stegnav/scene/semantic_txt.hpp"
+#include "stegnav/sim/semantic_txt.hpp"
 
 namespace stegnav::test {
 
@@ -23,18 +23,18 @@ namespace stegnav::test {
 // annotation uses black (reserved for instance 0).
 TriangleMesh make_semantic_mesh(const TriangleMesh& render_mesh,
                                 const std::vector<std::uint32_t>& triangle_instance,
-                                const scene::SemanticAnnotations& annotations);
+                                const sim::SemanticAnnotations& annotations);
 
 // Writes the three files (creating `dir` when missing) and returns the path
 // of the render mesh, <dir>/<name>.glb.
 std::string write_hm3d_scene(const std::string& dir, const std::string& name,
                              const TriangleMesh& render_mesh,
                              const std::vector<std::uint32_t>& triangle_instance,
-                             const scene::SemanticAnnotations& annotations);
+                             const sim::SemanticAnnotations& annotations);
 
 // Annotations for ids 1..n with the given categories, region -1, and distinct
 // deterministic colours (never black).
-scene::SemanticAnnotations make_annotations(const std::vector<std::string>& categories);
+sim::SemanticAnnotations make_annotations(const std::vector<std::string>& categories);
 
 // The instance of each triangle when every material is one instance:
 // instance_of_material[triangle_material[t]] (0 for materials past its end).

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "stegnav/core/mesh.hpp"
-#include "stegnav/scene/semantic_txt.hpp"
+#include "stegnav/sim/semantic_txt.hpp"
 
 namespace stegnav::sim {
 
@@ -18,7 +18,7 @@ struct SceneAsset {
   // Semantic instance id of every render triangle (0 = unknown); empty when
   // the scene has no semantic annotations.
   std::vector<std::uint32_t> triangle_instance;
-  scene::SemanticAnnotations semantics;
+  sim::SemanticAnnotations semantics;
   Box3f bounds;
 
   std::uint32_t instance_of_triangle(size_t triangle) const {

@@ -1,4 +1,4 @@
-#include "stegnav/scene/semantic_txt.hpp"
+#include "stegnav/sim/semantic_txt.hpp"
 
 #include <cctype>
 #include <cstdio>
@@ -9,7 +9,7 @@
 
 #include "stegnav/core/error.hpp"
 
-namespace stegnav::scene {
+namespace stegnav::sim {
 namespace {
 
 constexpr std::string_view kHeader = "HM3D Semantic Annotations";
@@ -241,4 +241,4 @@ void write_semantic_txt(const std::string& path, const SemanticAnnotations& anno
   if (!out) throw Error(cat(path, ": cannot write file"));
 }
 
-}  // namespace stegnav::scene
+}  // namespace stegnav::sim

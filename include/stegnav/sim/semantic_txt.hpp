@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace stegnav::scene {
+namespace stegnav::sim {
 
 struct SemanticObject {
   std::uint32_t id = 0;         // instance id, >= 1
@@ -42,4 +42,4 @@ SemanticAnnotations parse_semantic_txt(const std::string& text, const std::strin
 void write_semantic_txt(const std::string& path, const SemanticAnnotations& annotations);
 std::string format_semantic_txt(const SemanticAnnotations& annotations);
 
-}  // namespace stegnav::scene
+}  // namespace stegnav::sim

@@ -1,4 +1,4 @@
-#include "stegnav/scene/semantic_txt.hpp"
+#include "stegnav/sim/semantic_txt.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -7,7 +7,7 @@
 #include "stegnav/core/error.hpp"
 #include "support/temp_dir.hpp"
 
-namespace stegnav::scene {
+namespace stegnav::sim {
 namespace {
 
 const std::string kSource = "scene.semantic.txt";
@@ -43,7 +43,7 @@ SemanticAnnotations sample() {
 
 }  // namespace
 
-TEST_CASE("semantic.txt: parses HM3D lines and looks ids and colours up", "[scene]") {
+TEST_CASE("semantic.txt: parses HM3D lines and looks ids and colours up", "[sim]") {
   const SemanticAnnotations annotations = parse_semantic_txt(
       with_header("1,8D6C6F,\"wall\",1\r\n2,ff00aa,\"chair\",-1\n\n\n"), kSource);
   REQUIRE(annotations.objects().size() == 2);
@@ -59,12 +59,12 @@ TEST_CASE("semantic.txt: parses HM3D lines and looks ids and colours up", "[scen
   CHECK(annotations.id_for_color(0x123456) == 0);
 }
 
-TEST_CASE("semantic.txt: a header alone is an empty annotation set", "[scene]") {
+TEST_CASE("semantic.txt: a header alone is an empty annotation set", "[sim]") {
   CHECK(parse_semantic_txt("HM3D Semantic Annotations", kSource).empty());
   CHECK(parse_semantic_txt("HM3D Semantic Annotations\n", kSource).empty());
 }
 
-TEST_CASE("semantic.txt: commas and doubled quotes inside the category", "[scene]") {
+TEST_CASE("semantic.txt: commas and doubled quotes inside the category", "[sim]") {
   const SemanticAnnotations annotations =
       parse_semantic_txt(with_header("3,00FF00,\"table, dining, round\",2\n"
                                      "4,00FF01,\"a \"\"quoted\"\" one\",2\n"),
@@ -73,7 +73,7 @@ TEST_CASE("semantic.txt: commas and doubled quotes inside the category", "[scene
   CHECK(annotations.find(4)->category == "a \"quoted\" one");
 }
 
-TEST_CASE("semantic.txt: format and parse round trip", "[scene]") {
+TEST_CASE("semantic.txt: format and parse round trip", "[sim]") {
   const std::string text = format_semantic_txt(sample());
   CHECK(text.rfind("HM3D Semantic Annotations\n", 0) == 0);
   CHECK(text.find("1,8D6C6F,\"wall\",1\n") != std::string::npos);
@@ -83,14 +83,14 @@ TEST_CASE("semantic.txt: format and parse round trip", "[scene]") {
   CHECK(format_semantic_txt(parse_semantic_txt(text, kSource)) == text);
 }
 
-TEST_CASE("semantic.txt: write and read a file round trip", "[scene]") {
+TEST_CASE("semantic.txt: write and read a file round trip", "[sim]") {
   const test::TempDir dir;
   const std::string path = dir.path("x.semantic.txt");
   write_semantic_txt(path, sample());
   require_same(read_semantic_txt(path), sample());
 }
 
-TEST_CASE("semantic.txt: each malformed line names the file and line", "[scene]") {
+TEST_CASE("semantic.txt: each malformed line names the file and line", "[sim]") {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"x,8D6C6F,\"wall\",1", "id 'x' is not a positive integer"},
       {"-1,8D6C6F,\"wall\",1", "id '-1' is not a positive integer"},
@@ -120,7 +120,7 @@ TEST_CASE("semantic.txt: each malformed line names the file and line", "[scene]"
   }
 }
 
-TEST_CASE("semantic.txt: exact messages for id 0 and duplicates", "[scene]") {
+TEST_CASE("semantic.txt: exact messages for id 0 and duplicates", "[sim]") {
   CHECK(parse_error(with_header("0,8D6C6F,\"wall\",1\n")) ==
         "scene.semantic.txt:2: id 0 is reserved for 'no instance'");
   CHECK(parse_error(with_header("1,8D6C6F,\"wall\",1\n2,000002,\"a\",1\n1,000003,\"b\",1\n")) ==
@@ -129,7 +129,7 @@ TEST_CASE("semantic.txt: exact messages for id 0 and duplicates", "[scene]") {
         "scene.semantic.txt:3: duplicate colour 8D6C6F (first on line 2)");
 }
 
-TEST_CASE("semantic.txt: missing header, inner empty line, missing file", "[scene]") {
+TEST_CASE("semantic.txt: missing header, inner empty line, missing file", "[sim]") {
   CHECK(parse_error("1,8D6C6F,\"wall\",1\n") ==
         "scene.semantic.txt:1: missing header line \"HM3D Semantic Annotations\"");
   CHECK(parse_error("") == "scene.semantic.txt:1: missing header line \"HM3D Semantic Annotations\"");
@@ -143,7 +143,7 @@ TEST_CASE("semantic.txt: missing header, inner empty line, missing file", "[scen
                     dir.path("no/such/dir.txt") + ": cannot write file");
 }
 
-TEST_CASE("semantic annotations: the constructor rejects what the file format forbids", "[scene]") {
+TEST_CASE("semantic annotations: the constructor rejects what the file format forbids", "[sim]") {
   CHECK_THROWS_AS(SemanticAnnotations({{0, 0x000001, "a", 0}}), Error);
   CHECK_THROWS_WITH(SemanticAnnotations({{1, 0x000001, "a", 0}, {1, 0x000002, "b", 0}}),
                     "semantic annotations: duplicate id 1");
@@ -153,4 +153,4 @@ TEST_CASE("semantic annotations: the constructor rejects what the file format fo
   CHECK_THROWS_AS(format_semantic_txt(SemanticAnnotations({{1, 0x000001, "two\nlines", 0}})), Error);
 }
 
-}  // namespace stegnav::scene
+}  // namespace stegnav::sim
