@@ -1,6 +1,7 @@
 // stegnav bench render: frames/s of the renderers side by side in one run.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -31,8 +32,15 @@ struct Measurement {
   std::string renderer;
   int width = 0, height = 0;
   double fps = 0.0, mrays_per_s = 0.0;
+  double cpu_ms_per_frame = 0.0;  // process CPU time a frame, all threads: robust to a busy machine
   int frames = 0;
 };
+
+double process_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> parts;
@@ -57,6 +65,7 @@ Measurement measure(sim::Renderer& renderer, const sim::SceneAsset& scene, int w
   for (int i = 0; i < 3; ++i) renderer.render(camera, &frame);  // warm-up
   Measurement m{renderer.name(), width, height};
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
   double elapsed = 0.0;
   while (elapsed < seconds || m.frames < 10) {
     camera.pose.yaw_deg = 30.0 * (m.frames % 12);
@@ -64,6 +73,7 @@ Measurement measure(sim::Renderer& renderer, const sim::SceneAsset& scene, int w
     ++m.frames;
     elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  m.cpu_ms_per_frame = 1e3 * (process_cpu_seconds() - cpu_start) / m.frames;
   m.fps = m.frames / elapsed;
   m.mrays_per_s = m.fps * width * height / 1e6;
   return m;
@@ -93,15 +103,17 @@ int bench_render(Args& args) {
     nlohmann::json out = nlohmann::json::array();
     for (const Measurement& m : results) {
       out.push_back({{"renderer", m.renderer}, {"width", m.width}, {"height", m.height}, {"fps", m.fps},
-                     {"mrays_per_s", m.mrays_per_s}, {"triangles", triangles}, {"frames", m.frames}});
+                     {"mrays_per_s", m.mrays_per_s}, {"triangles", triangles}, {"frames", m.frames},
+                     {"cpu_ms_per_frame", m.cpu_ms_per_frame}});
     }
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
   }
   std::printf("scene %s: %zu triangles\n", scene_path.c_str(), triangles);
-  std::printf("%-18s %10s %10s %12s\n", "renderer", "size", "frames/s", "Mrays/s");
+  std::printf("%-18s %10s %10s %10s %14s\n", "renderer", "size", "frames/s", "Mrays/s", "CPU ms/frame");
   for (const Measurement& m : results) {
-    std::printf("%-18s %4dx%-5d %10.1f %12.1f\n", m.renderer.c_str(), m.width, m.height, m.fps, m.mrays_per_s);
+    std::printf("%-18s %4dx%-5d %10.1f %10.1f %14.3f\n", m.renderer.c_str(), m.width, m.height, m.fps,
+                m.mrays_per_s, m.cpu_ms_per_frame);
   }
   return 0;
 }

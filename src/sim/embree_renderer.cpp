@@ -25,67 +25,70 @@ constexpr int kTileSide = 16;
 struct FrameSetup {
   RTCScene scene;
   const ShadingTable* shading;
-  const RenderConfig* config;
-  EmbreeOutputs outputs;
   int width, height;
+  float min_depth_m, max_depth_m, ambient;
+  std::uint8_t background[3];
   Vec3f origin;
   Vec3f axis_x, axis_y, axis_forward;  // world directions of camera x, y and -z
   float focal_px, cx, cy;
-  Frame* out;
+  float* depth;                // width * height
+  std::uint8_t* rgb;           // 3 * width * height, or nullptr
+  std::uint32_t* instance;     // width * height, or nullptr
 };
 
+// Nearest texel with repeat wrap; row 0 is the image's top (v = 0).
 inline const std::uint8_t* sample_texture(const ShadedMaterial& m, float u, float v) {
-  int x = static_cast<int>(std::floor(u * m.texture_width)) % m.texture_width;
-  int y = static_cast<int>(std::floor(v * m.texture_height)) % m.texture_height;
-  if (x < 0) x += m.texture_width;
-  if (y < 0) y += m.texture_height;
+  const float fu = u - std::floor(u), fv = v - std::floor(v);  // in [0, 1)
+  const int x = std::min(static_cast<int>(fu * m.texture_width), m.texture_width - 1);
+  const int y = std::min(static_cast<int>(fv * m.texture_height), m.texture_height - 1);
   return m.texels + (static_cast<size_t>(y) * m.texture_width + x) * 3;
 }
 
-// Writes the three outputs of one pixel from its packet lane.
-inline void shade_lane(const FrameSetup& f, const RTCRayHit16& rh, int lane, int x, int y) {
-  const size_t pixel = static_cast<size_t>(y) * f.width + x;
+// Writes the outputs of one pixel from its packet lane.
+inline void shade_lane(const FrameSetup& f, const RTCRayHit16& rh, int lane, size_t pixel) {
   const bool hit = rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
-  const float depth = hit ? rh.ray.tfar[lane] : 0.0f;
-  f.out->depth.data()[pixel] = (hit && depth <= f.config->max_depth_m) ? depth : 0.0f;
-  if (f.outputs == EmbreeOutputs::depth_only) return;
+  const float depth = rh.ray.tfar[lane];
+  f.depth[pixel] = (hit && depth <= f.max_depth_m) ? depth : 0.0f;
+  if (f.rgb == nullptr) return;
 
-  std::uint8_t* rgb = f.out->rgb.data() + 3 * pixel;
+  std::uint8_t* rgb = f.rgb + 3 * pixel;
   if (!hit) {
-    for (int c = 0; c < 3; ++c) {
-      rgb[c] = static_cast<std::uint8_t>(std::lround(255.0f * f.config->background_rgb[c]));
-    }
-    f.out->instance.data()[pixel] = 0;
+    rgb[0] = f.background[0];
+    rgb[1] = f.background[1];
+    rgb[2] = f.background[2];
+    f.instance[pixel] = 0;
     return;
   }
   const TriangleShading& tri = f.shading->triangles[rh.hit.primID[lane]];
-  f.out->instance.data()[pixel] = tri.instance;
+  f.instance[pixel] = tri.instance;
 
-  const float u = rh.hit.u[lane], v = rh.hit.v[lane], w = 1.0f - u - v;
   const ShadedMaterial& material = f.shading->materials[tri.material];
-  float color[3] = {material.base_rgb[0], material.base_rgb[1], material.base_rgb[2]};
+  float r = material.base_rgb[0], g = material.base_rgb[1], b = material.base_rgb[2];
   if (material.texels != nullptr) {
+    const float u = rh.hit.u[lane], v = rh.hit.v[lane], w = 1.0f - u - v;
     const float tu = w * tri.uv0[0] + u * tri.uv1[0] + v * tri.uv2[0];
     const float tv = w * tri.uv0[1] + u * tri.uv1[1] + v * tri.uv2[1];
     const std::uint8_t* texel = sample_texture(material, tu, tv);
-    for (int c = 0; c < 3; ++c) color[c] *= texel[c] * (1.0f / 255.0f);
+    constexpr float kInv255 = 1.0f / 255.0f;
+    r *= texel[0] * kInv255;
+    g *= texel[1] * kInv255;
+    b *= texel[2] * kInv255;
   }
   // Lambert headlight: the light sits at the camera
-  const Vec3f n(rh.hit.Ng_x[lane], rh.hit.Ng_y[lane], rh.hit.Ng_z[lane]);
-  const Vec3f d(rh.ray.dir_x[lane], rh.ray.dir_y[lane], rh.ray.dir_z[lane]);
-  const float denominator = n.norm() * d.norm();
-  const float cosine = denominator > 0.0f ? std::fabs(n.dot(d)) / denominator : 1.0f;
-  const float ambient = static_cast<float>(f.config->ambient);
-  const float shade = ambient + (1.0f - ambient) * cosine;
-  for (int c = 0; c < 3; ++c) {
-    rgb[c] = static_cast<std::uint8_t>(std::min(255.0f, color[c] * shade * 255.0f + 0.5f));
-  }
+  const float nx = rh.hit.Ng_x[lane], ny = rh.hit.Ng_y[lane], nz = rh.hit.Ng_z[lane];
+  const float dx = rh.ray.dir_x[lane], dy = rh.ray.dir_y[lane], dz = rh.ray.dir_z[lane];
+  const float nn_dd = (nx * nx + ny * ny + nz * nz) * (dx * dx + dy * dy + dz * dz);
+  const float cosine = nn_dd > 0.0f ? std::fabs(nx * dx + ny * dy + nz * dz) / std::sqrt(nn_dd) : 1.0f;
+  const float scale = 255.0f * (f.ambient + (1.0f - f.ambient) * cosine);
+  rgb[0] = static_cast<std::uint8_t>(std::min(255.0f, r * scale + 0.5f));
+  rgb[1] = static_cast<std::uint8_t>(std::min(255.0f, g * scale + 0.5f));
+  rgb[2] = static_cast<std::uint8_t>(std::min(255.0f, b * scale + 0.5f));
 }
 
 void render_packet(const FrameSetup& f, RTCIntersectContext* context, int x0, int y0) {
   alignas(64) RTCRayHit16 rh;
   alignas(64) int valid[16];
-  const float t_near = static_cast<float>(f.config->min_depth_m);
+  const float t_near = f.min_depth_m;
   for (int lane = 0; lane < 16; ++lane) {
     const int x = x0 + lane % kPacketSide;
     const int y = y0 + lane / kPacketSide;
@@ -112,7 +115,9 @@ void render_packet(const FrameSetup& f, RTCIntersectContext* context, int x0, in
   }
   rtcIntersect16(valid, f.scene, context, &rh);
   for (int lane = 0; lane < 16; ++lane) {
-    if (valid[lane] != 0) shade_lane(f, rh, lane, x0 + lane % kPacketSide, y0 + lane / kPacketSide);
+    if (valid[lane] == 0) continue;
+    const size_t pixel = static_cast<size_t>(y0 + lane / kPacketSide) * f.width + x0 + lane % kPacketSide;
+    shade_lane(f, rh, lane, pixel);
   }
 }
 
@@ -142,11 +147,16 @@ class EmbreeRenderer final : public Renderer {
     const int width = camera.intrinsics.width_px, height = camera.intrinsics.height_px;
     resize(out, width, height);
     const Eigen::Matrix3f R = camera.R_world_camera();
-    const FrameSetup setup{caster_->embree().handle(), &caster_->shading(), &config_, outputs_,
-                           width, height, camera.pose.position_m,
-                           R.col(0), R.col(1), -R.col(2),
-                           static_cast<float>(camera.intrinsics.focal_px()),
-                           0.5f * width, 0.5f * height, out};
+    const bool full = outputs_ == EmbreeOutputs::full;
+    FrameSetup setup{caster_->embree().handle(), &caster_->shading(), width, height,
+                     static_cast<float>(config_.min_depth_m), static_cast<float>(config_.max_depth_m),
+                     static_cast<float>(config_.ambient), {0, 0, 0}, camera.pose.position_m,
+                     R.col(0), R.col(1), -R.col(2), static_cast<float>(camera.intrinsics.focal_px()),
+                     0.5f * width, 0.5f * height, out->depth.data(),
+                     full ? out->rgb.data() : nullptr, full ? out->instance.data() : nullptr};
+    for (int c = 0; c < 3; ++c) {
+      setup.background[c] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(config_.background_rgb[c], 0.0f, 1.0f)));
+    }
     const int tiles_x = (width + kTileSide - 1) / kTileSide;
     const int tiles_y = (height + kTileSide - 1) / kTileSide;
     const int tiles = tiles_x * tiles_y;

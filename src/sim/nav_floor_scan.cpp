@@ -17,7 +17,7 @@ constexpr size_t kMaxColumns = 200'000'000;  // ~10 km^2 at 5 cm
 constexpr int kMaxHitsPerColumn = 512;
 constexpr float kSkipAfterHit_m = 1e-3f;     // surfaces closer than this below a hit merge
 constexpr float kFacingEpsilon = 1e-3f;      // |normal.y| below this: a vertical face, neither up nor down
-constexpr double kBandSpacing_m = 0.15;      // vertical spacing of the wall probes
+constexpr double kBandSpacing_m = 0.2;       // vertical spacing of the wall probes (in metres)
 // off-centre nudge of the column rays (in metres), see column_sample_point
 constexpr float kJitterX_m = 3.1e-5f, kJitterZ_m = 1.7e-5f;
 
@@ -67,8 +67,9 @@ FloorScan make_floor_grid(const SceneAsset& scene, const NavGridConfig& config) 
   FloorScan grid;
   grid.origin_xz_m = Vec2f(bounds.min_m.x(), bounds.min_m.z());
   const Vec3f size = bounds.size_m();
-  grid.size_x = std::max(1, static_cast<int>(std::ceil(size.x() / config.cell_size_m)));
-  grid.size_z = std::max(1, static_cast<int>(std::ceil(size.z() / config.cell_size_m)));
+  // a whole number of cells (up to float rounding) needs no extra column
+  grid.size_x = std::max(1, static_cast<int>(std::ceil(size.x() / config.cell_size_m - 1e-4)));
+  grid.size_z = std::max(1, static_cast<int>(std::ceil(size.z() / config.cell_size_m - 1e-4)));
   const size_t columns = static_cast<size_t>(grid.size_x) * grid.size_z;
   if (columns > kMaxColumns) {
     throw Error(cat(name, ": nav grid of ", grid.size_x, " x ", grid.size_z, " cells of ", config.cell_size_m,
@@ -120,19 +121,18 @@ void scan_floors(const RayCaster& caster, const NavGridConfig& config, FloorScan
 
 bool cylinder_clear(const RayCaster& caster, const NavGridConfig& config, const Vec3f& foot_m) {
   if (config.agent_radius_m <= 0.0) return true;
+  // four diameters (8 directions): each ray crosses the disk from rim to rim
   static const float kDiagonal = static_cast<float>(std::sqrt(0.5));
-  static const Vec3f kDirections[8] = {
-      {1, 0, 0}, {-1, 0, 0}, {0, 0, 1}, {0, 0, -1},
-      {kDiagonal, 0, kDiagonal}, {kDiagonal, 0, -kDiagonal}, {-kDiagonal, 0, kDiagonal}, {-kDiagonal, 0, -kDiagonal}};
+  static const Vec3f kDiameters[4] = {{1, 0, 0}, {0, 0, 1}, {kDiagonal, 0, kDiagonal}, {kDiagonal, 0, -kDiagonal}};
   const double band_m = config.agent_height_m - config.max_climb_m;
   const int levels = std::max(1, static_cast<int>(std::ceil(band_m / kBandSpacing_m)));
   const float radius_m = static_cast<float>(config.agent_radius_m);
   // heights at the middles of `levels` equal slices of the band
   for (int level = 0; level < levels; ++level) {
     const double y = foot_m.y() + config.max_climb_m + band_m * (level + 0.5) / levels;
-    const Vec3f origin(foot_m.x(), static_cast<float>(y), foot_m.z());
-    for (const Vec3f& direction : kDirections) {
-      if (caster.occluded(origin, direction, 0.0f, radius_m)) return false;
+    const Vec3f centre(foot_m.x(), static_cast<float>(y), foot_m.z());
+    for (const Vec3f& direction : kDiameters) {
+      if (caster.occluded(centre - radius_m * direction, direction, 0.0f, 2.0f * radius_m)) return false;
     }
   }
   return true;

@@ -38,7 +38,8 @@ Vec3f column_sample_point(const FloorScan& grid, const NavGridConfig& config, in
 
 // True when no geometry lies within agent_radius_m horizontally of `foot_m`
 // in the band (foot + max_climb_m, foot + agent_height_m]: horizontal rays
-// in 8 directions at heights spaced at most 0.15 m apart.
+// along 4 diameters of the disk (8 directions) at heights spaced at most
+// 0.2 m apart.
 bool cylinder_clear(const RayCaster& caster, const NavGridConfig& config, const Vec3f& foot_m);
 
 }  // namespace stegnav::sim

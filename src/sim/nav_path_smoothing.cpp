@@ -9,13 +9,8 @@ namespace {
 
 constexpr int kMaxPasses = 64;
 constexpr int kSlideSteps[] = {16, 8, 4, 2, 1};  // pattern-search step sizes (in cells)
-constexpr double kInsetCells = 1e-3;  // sub-cell corner positions stay this far inside the cell
 
-struct Waypoint {
-  NavNodeId node = kNoNavNode;  // kNoNavNode: an end outside the grid, joined to the next by the snap
-  Vec3f pos_m = Vec3f::Zero();  // lies in the column of `node`
-  bool fixed = false;           // ends stay where they are
-};
+using Waypoint = PathWaypoint;
 
 class Smoother {
  public:
@@ -36,6 +31,7 @@ class Smoother {
     pull(sequence, &corners);
     corners.insert(corners.end(), tail.begin() + 1, tail.end());
     refine(&corners);
+    wrap_convex_corners(grid_, &corners);
 
     std::vector<Vec3f> points;
     for (const Waypoint& w : corners) points.push_back(w.pos_m);
@@ -58,9 +54,7 @@ class Smoother {
     return {{kNoNavNode, on_floor, true}, inside};
   }
 
-  bool visible(const Waypoint& a, const Waypoint& b) const {
-    return grid_.walk_segment(a.node, a.pos_m, b.pos_m) == b.node;
-  }
+  bool visible(const Waypoint& a, const Waypoint& b) const { return waypoint_sees(grid_, a, b); }
 
   // Greedy string pulling: from the anchor, the furthest waypoint of the
   // sequence still in sight becomes the next corner. Where an off-centre end
@@ -143,27 +137,6 @@ class Smoother {
           }
         }
       }
-    }
-    // then within its own cell: the corners and edge midpoints (inset), so a
-    // corner can touch the edge of the navigable cells, which lies half a
-    // cell beyond their centres like the true free-space boundary does
-    const double inset_m = (0.5 - kInsetCells) * grid_.config().cell_size_m;
-    const Vec3f middle = grid_.position_of(corner->node);
-    Waypoint best_inside = *corner;
-    for (int k = 0; k < 8; ++k) {
-      const Waypoint candidate{corner->node,
-                               middle + Vec3f(static_cast<float>(inset_m * NavGrid::kNeighborDx[k]), 0.0f,
-                                              static_cast<float>(inset_m * NavGrid::kNeighborDz[k])),
-                               false};
-      const double total = length(before, candidate) + length(candidate, after);
-      if (total < best - 1e-7 && visible(before, candidate) && visible(candidate, after)) {
-        best_inside = candidate;
-        best = total;
-      }
-    }
-    if (best_inside.pos_m != corner->pos_m) {
-      *corner = best_inside;
-      moved = true;
     }
     return moved;
   }

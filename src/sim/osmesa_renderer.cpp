@@ -210,7 +210,8 @@ class OsmesaRenderer final : public Renderer {
     glClearBufferfv(GL_COLOR, GlFramebuffer::rgb, clear_rgb);
     glClearBufferfv(GL_COLOR, GlFramebuffer::depth, clear_depth_m);
     glClearBufferuiv(GL_COLOR, GlFramebuffer::instance, clear_instance);
-    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    const GLfloat clear_window_depth = 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &clear_window_depth);
     draw_chunks_in_view(camera, near_m);
 
     if (out->rgb.width() != width || out->rgb.height() != height) out->rgb = RgbImage(width, height);

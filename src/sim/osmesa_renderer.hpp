@@ -3,12 +3,17 @@
 // and instance buffers as the Embree ray caster, for cross-checks
 // (`--renderer osmesa`). Private to src/sim: make_renderer() calls it.
 //
+// It matches the ray caster's sampling (pixel centres, no back-face culling,
+// nearest texels with repeat wrap) and its outputs, with one difference: the
+// near clipping plane is at max(min_depth_m, 0.01 m), so with min_depth_m
+// below 1 cm, surfaces closer than 1 cm are not seen.
+//
 // Each renderer owns one OSMesa context holding the uploaded scene. render()
 // makes that context current on the calling thread and releases it before
-// returning, so one renderer may move between threads, and several renderers
-// may render at once from different threads (never one renderer from two
-// threads at once). llvmpipe's own thread count comes from LP_NUM_THREADS
-// (default: all cores); RenderConfig::threads is not used.
+// returning, so a renderer may move between threads and several renderers
+// may render at once from different threads (one renderer from one thread at
+// a time). llvmpipe's own thread count comes from the LP_NUM_THREADS
+// environment variable (default: all cores); RenderConfig::threads is not used.
 #include <memory>
 
 #include "stegnav/sim/renderer.hpp"

@@ -61,4 +61,24 @@ SceneAssetPtr load_scene(const std::string& path, const SceneLoadOptions& option
   return asset;
 }
 
+SceneAssetPtr make_scene_asset(std::string name, TriangleMesh mesh, std::vector<std::uint32_t> triangle_instance,
+                               SemanticAnnotations semantics) {
+  mesh.validate(name);
+  if (!triangle_instance.empty() && triangle_instance.size() != mesh.triangle_count()) {
+    throw Error(cat(name, ": ", triangle_instance.size(), " triangle instances for ", mesh.triangle_count(),
+                    " triangles"));
+  }
+  for (std::uint32_t id : triangle_instance) {
+    if (id != 0 && semantics.find(id) == nullptr) throw Error(cat(name, ": instance ", id, " is not annotated"));
+  }
+  auto asset = std::make_shared<SceneAsset>();
+  asset->name = std::move(name);
+  asset->mesh_path = asset->name;
+  asset->mesh = std::move(mesh);
+  asset->bounds = asset->mesh.bounds();
+  asset->triangle_instance = std::move(triangle_instance);
+  asset->semantics = std::move(semantics);
+  return asset;
+}
+
 }  // namespace stegnav::sim

@@ -2,7 +2,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdio>
 
 #include "nav_test_scenes.hpp"
 #include "stegnav/sim/geodesic.hpp"
@@ -156,34 +155,6 @@ TEST_CASE("geodesic: the distance field bounds the smoothed distance", "[sim]") 
     CHECK(grid_m <= 1.0825 * smoothed + 0.1);
   }
   CHECK(grid_distance_field(*grid, kNoNavNode).size() == grid->node_count());
-}
-
-// Not run by default: prints the figures quoted in docs/navigation.md.
-TEST_CASE("geodesic: error table for docs/navigation.md", "[.][measure]") {
-  const double r = NavGridConfig{}.agent_radius_m;
-  std::printf("| scene | analytic (m) | measured (m) | error |\n|---|---|---|---|\n");
-  for (const test::LCorridorSpec& spec : {test::LCorridorSpec{}, test::LCorridorSpec{1.6f, 8.0f, 6.0f, 2.5f, 0.1f},
-                                          test::LCorridorSpec{0.8f, 10.0f, 10.0f, 2.5f, 0.1f}}) {
-    const auto grid = grid_for(test::make_l_corridor(spec), "corridor");
-    GeodesicPlanner planner(*grid);
-    const Vec3f s = test::l_corridor_start_m(spec, 0.5f), g = test::l_corridor_goal_m(spec, 0.5f);
-    const double expected = test::l_corridor_geodesic_m(spec, s, g, r), measured = *planner.distance(s, g);
-    const double grid_m = planner.distance_field(s)[grid->node_at(g)];
-    for (const Vec3f& p : planner.shortest_path(s, g)) std::printf("DEBUG (%.4f, %.4f)\n", p.x(), p.z());
-    std::printf("| L corridor W=%.1f A=%.0f B=%.0f | %.4f | %.4f (grid %.4f) | %+.2f%% (grid %+.2f%%) |\n",
-                spec.width_m, spec.arm_x_m, spec.arm_z_m, expected, measured, grid_m,
-                100.0 * (measured / expected - 1.0), 100.0 * (grid_m / expected - 1.0));
-  }
-  const auto room = grid_for(open_room(10.0f, 10.0f), "open_room");
-  GeodesicPlanner planner(*room);
-  for (const auto& [s, g] : {std::pair{at(-4, 0, -4), at(4, 0, 4)}, std::pair{at(-4, 0, -1.657f), at(4, 0, 1.657f)},
-                             std::pair{at(-4, 0, 0), at(4, 0, 0)}}) {
-    const double expected = (g - s).norm(), measured = *planner.distance(s, g);
-    const double grid_m = planner.distance_field(s)[room->node_at(g)];
-    std::printf("| room (%.1f,%.1f)->(%.1f,%.1f) | %.4f | %.4f (grid %.4f) | %+.2f%% (grid %+.2f%%) |\n", s.x(),
-                s.z(), g.x(), g.z(), expected, measured, grid_m, 100.0 * (measured / expected - 1.0),
-                100.0 * (grid_m / expected - 1.0));
-  }
 }
 
 }  // namespace stegnav::sim

@@ -166,7 +166,7 @@ TEST_CASE("osmesa: a textured quad shows its texture upright, times the base col
   }
 }
 
-TEST_CASE("osmesa: UVs past [0, 1] repeat the texture", "[sim]") {
+TEST_CASE("osmesa: UVs outside 0..1 repeat the texture", "[sim]") {
   TriangleMesh quad = test::make_textured_quad(2.0f, Vec3f(0.0f, 0.0f, -2.0f), 4);
   for (Vec2f& uv : quad.uvs) uv = 2.0f * uv - Vec2f(1.0f, 1.0f);  // [-1, 1]: four copies
   RenderConfig config;

@@ -24,6 +24,11 @@ TriangleMesh load_mesh(const std::string& path, bool load_textures = true);
 
 SceneAssetPtr load_scene(const std::string& path, const SceneLoadOptions& options = {});
 
+// A scene built in memory (the generator checks what it made before writing
+// it); throws stegnav::Error when the mesh or the instances are inconsistent.
+SceneAssetPtr make_scene_asset(std::string name, TriangleMesh mesh, std::vector<std::uint32_t> triangle_instance,
+                               SemanticAnnotations semantics);
+
 // Paths of the semantic files for a render mesh path: "a/b.glb" ->
 // "a/b.semantic.glb" and "a/b.semantic.txt". A ".basis" infix (HM3D's
 // "b.basis.glb") is dropped.

@@ -1,0 +1,53 @@
+#pragma once
+// Private to src/scene: placing one room's furniture by its rules.
+#include <random>
+#include <vector>
+
+#include "furnish_rules.hpp"
+#include "stegnav/scene/house_layout.hpp"
+
+namespace stegnav::scene {
+
+class RoomFurnisher {
+ public:
+  RoomFurnisher(const FloorPlan& plan, const Room& room, const FurnitureCatalog& catalog,
+                const FurnishConfig& config, std::mt19937_64* rng, HouseLayout* layout);
+  void furnish();
+
+ private:
+  // The four walls of the room: the back of a wall item touches side s.
+  enum Side { north = 0, south = 1, west = 2, east = 3 };
+  static float yaw_for(Side side);
+
+  void apply(const FurnitureRule& rule, size_t rule_index);
+  bool place_wall(const CatalogItem& item, int group, const Side* only_side, const float* along_hint);
+  bool place_center(const CatalogItem& item, float extra_margin, bool rug);
+  bool place_hang(const CatalogItem& item);
+  bool place_surface(const CatalogItem& item, int support);
+  int place_beside(const CatalogItem& item, int partner, int count);
+  int place_around(const CatalogItem& item, int partner, int count);
+  bool place_in_front(const CatalogItem& item, int partner);
+
+  // Whether a floor footprint is free; objects of `group` need only not overlap.
+  bool floor_free(const Rect2& f, bool against_wall, int group) const;
+  int add(const CatalogItem& item, const Vec3f& base, float yaw, Mount mount, int support, bool against_wall, int group);
+  Side side_of(const PlacedObject& object) const;
+
+  const CatalogItem* pick_item(const char* categories);
+  int find_partner(const char* categories) const;
+  bool later_rule_surrounds(size_t rule_index, const std::string& category) const;
+  float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(*rng_); }
+
+  const FloorPlan& plan_;
+  const Room& room_;
+  const FurnitureCatalog& catalog_;
+  const FurnishConfig& config_;
+  std::mt19937_64* rng_;
+  HouseLayout* layout_;
+  Rect2 interior_;                 // floor inside the wall faces
+  std::vector<Rect2> keep_out_;    // in front of and behind the doors
+  std::vector<int> objects_;       // indices of this room's objects in layout_->objects
+  std::vector<int> group_of_;      // parallel to objects_
+};
+
+}  // namespace stegnav::scene

@@ -1,0 +1,130 @@
+// `stegnav geodesic` and `stegnav navgrid` run as a user would run them.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "stegnav/core/image_io.hpp"
+#include "stegnav/scene/glb_writer.hpp"
+#include "support/mesh_builders.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace stegnav::test {
+namespace {
+
+// Writes the mesh as <dir>/<name>.glb and returns its path.
+std::string write_scene(const TempDir& dir, const std::string& name, const TriangleMesh& mesh) {
+  const std::string path = dir.path(name + ".glb");
+  scene::write_glb(path, mesh);
+  return path;
+}
+
+CommandResult stegnav(const std::string& arguments) { return run_command(shell_quote(stegnav_binary()) + " " + arguments); }
+
+// Runs `stegnav geodesic` and parses its one JSON line.
+nlohmann::json geodesic(const std::string& scene, const std::string& from, const std::string& to) {
+  const CommandResult result =
+      stegnav("geodesic --scene " + shell_quote(scene) + " --from " + from + " --to " + to);
+  INFO(result.stderr_text);
+  REQUIRE(result.exit_code == 0);
+  REQUIRE(result.stdout_text.find('\n') == result.stdout_text.size() - 1);  // exactly one line
+  return nlohmann::json::parse(result.stdout_text);
+}
+
+}  // namespace
+
+TEST_CASE("geodesic cli: one JSON object with the walkable distance", "[cli]") {
+  const TempDir dir;
+  const LCorridorSpec spec;
+  const std::string scene = write_scene(dir, "corridor", make_l_corridor(spec));
+  const Vec3f s = l_corridor_start_m(spec, 0.5f), g = l_corridor_goal_m(spec, 0.5f);
+  const nlohmann::json out = geodesic(scene, "0.5,0,0.5", "3.5,0,2.5");
+  REQUIRE(out.is_object());
+  CHECK(out.size() == 3);
+  CHECK(out.at("from_navigable") == true);
+  CHECK(out.at("to_navigable") == true);
+  REQUIRE(out.at("metres").is_number());
+  CHECK(out.at("metres").get<double>() == Approx(l_corridor_geodesic_m(spec, s, g, 0.18)).epsilon(0.02));
+}
+
+TEST_CASE("geodesic cli: null for unreachable or non-navigable ends", "[cli]") {
+  const TempDir dir;
+  TriangleMesh mesh = make_room(3.0f, 3.0f, 2.5f, 0.1f, Ceiling::none);
+  TriangleMesh other = make_room(3.0f, 3.0f, 2.5f, 0.1f, Ceiling::none);
+  for (Vec3f& p : other.positions_m) p.x() += 5.0f;
+  mesh.append(other);
+  const std::string scene = write_scene(dir, "two_rooms", mesh);
+
+  const nlohmann::json apart = geodesic(scene, "0,0,0", "5,0,0");
+  CHECK(apart.at("from_navigable") == true);
+  CHECK(apart.at("to_navigable") == true);
+  CHECK(apart.at("metres").is_null());
+
+  const nlohmann::json in_wall = geodesic(scene, "0,0,0", "1.55,0,0");
+  CHECK(in_wall.at("from_navigable") == true);
+  CHECK(in_wall.at("to_navigable") == false);
+  CHECK(in_wall.at("metres").is_null());
+
+  const nlohmann::json near = geodesic(scene, "-1,0,0", "1,0,0.5");
+  CHECK(near.at("metres").get<double>() == Approx(std::hypot(2.0, 0.5)).epsilon(0.005));
+}
+
+TEST_CASE("geodesic cli: bad input is one line on stderr and exit code 1", "[cli]") {
+  const TempDir dir;
+  const CommandResult missing = stegnav("geodesic --scene " + shell_quote(dir.path("nope.glb")) + " --from 0,0,0 --to 1,0,0");
+  CHECK(missing.exit_code == 1);
+  CHECK(missing.stdout_text.empty());
+  CHECK(missing.stderr_text.find("nope.glb") != std::string::npos);
+  CHECK(std::count(missing.stderr_text.begin(), missing.stderr_text.end(), '\n') == 1);
+
+  const std::string scene = write_scene(dir, "room", make_room(3.0f, 3.0f, 2.5f, 0.1f, Ceiling::none));
+  const CommandResult bad_point = stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0 --to 1,0,0");
+  CHECK(bad_point.exit_code == 1);
+  CHECK(bad_point.stderr_text.find("--from") != std::string::npos);
+  const CommandResult bad_radius =
+      stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0,0 --to 1,0,0 --agent-radius -1");
+  CHECK(bad_radius.exit_code == 1);
+  CHECK(bad_radius.stderr_text.find("nav.agent_radius_m = -1") != std::string::npos);
+  CHECK(stegnav("geodesic --from 0,0,0 --to 1,0,0").exit_code == 1);  // no --scene
+
+  const CommandResult help = stegnav("geodesic --help");
+  CHECK(help.exit_code == 0);
+  CHECK(help.stdout_text.find("usage: stegnav geodesic") == 0);
+  CHECK(help.stdout_text.find("--agent-radius") != std::string::npos);
+}
+
+TEST_CASE("navgrid cli: a top-down picture with islands in distinct colours", "[cli]") {
+  const TempDir dir;
+  TriangleMesh mesh = make_room(4.0f, 3.0f, 2.5f, 0.1f, Ceiling::none);
+  TriangleMesh other = make_room(2.0f, 2.0f, 2.5f, 0.1f, Ceiling::none);
+  for (Vec3f& p : other.positions_m) p.x() += 4.0f;
+  mesh.append(other);
+  const std::string scene = write_scene(dir, "rooms", mesh);
+  const std::string png = dir.path("map.png");
+  const CommandResult result = stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png) +
+                                       " --cell-size 0.1");
+  INFO(result.stderr_text);
+  REQUIRE(result.exit_code == 0);
+  const nlohmann::json summary = nlohmann::json::parse(result.stdout_text);
+  CHECK(summary.at("island_sizes").size() == 2);
+  const RgbImage map = read_rgb_image(png);
+  // x from -2.1 to 5.1 and z from -1.6 to 1.6 in 0.1 m cells
+  REQUIRE(map.width() == summary.at("columns_x").get<int>());
+  REQUIRE(map.height() == summary.at("columns_z").get<int>());
+  CHECK(map.width() == 72);
+  CHECK(map.height() == 32);
+  auto pixel = [&](double x, double z) {
+    const int px = static_cast<int>((x + 2.1) / 0.1), pz = static_cast<int>((z + 1.6) / 0.1);
+    return std::array<int, 3>{map.at(px, pz, 0), map.at(px, pz, 1), map.at(px, pz, 2)};
+  };
+  const auto big = pixel(0.0, 0.0), small = pixel(4.0, 0.0), wall = pixel(2.05, 0.0);
+  CHECK(big != small);
+  CHECK(big != std::array<int, 3>{0, 0, 0});
+  CHECK(small != std::array<int, 3>{0, 0, 0});
+  CHECK(wall == std::array<int, 3>{0, 0, 0});
+
+  CHECK(stegnav("navgrid --scene " + shell_quote(scene)).exit_code == 1);  // no --out
+  CHECK(stegnav("navgrid --help").stdout_text.find("usage: stegnav navgrid") == 0);
+}
+
+}  // namespace stegnav::test
