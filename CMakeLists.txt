@@ -60,7 +60,7 @@ target_link_libraries(stegnav_scene PUBLIC stegnav_sim stegnav_core)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(stegnav ${cli_sources})
 target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(stegnav PRIVATE stegnav_scene stegnav_sim stegnav_core)
+target_link_libraries(stegnav PRIVATE stegnav_scene stegnav_sim stegnav_core OpenCV::imgproc OpenCV::core)
 
 if(STEGNAV_BUILD_TESTS)
   enable_testing()

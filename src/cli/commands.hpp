@@ -13,5 +13,7 @@ int run_render(const Arguments& args);
 int run_geodesic(const Arguments& args);
 int run_navgrid(const Arguments& args);
 int run_bench(const Arguments& args);
+int run_gen_scenes(const Arguments& args);
+int run_scene_sheet(const Arguments& args);
 
 }  // namespace stegnav::cli

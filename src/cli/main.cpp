@@ -21,6 +21,8 @@ const Command kCommands[] = {
     {"geodesic", "geodesic distance between two points on the navigable grid", stegnav::cli::run_geodesic},
     {"navgrid", "top-down picture of the navigable grid and its islands", stegnav::cli::run_navgrid},
     {"bench", "benchmarks (bench render: frames/s of the renderers)", stegnav::cli::run_bench},
+    {"gen-scenes", "generate furnished houses in HM3D's file layout", stegnav::cli::run_gen_scenes},
+    {"scene-sheet", "contact sheet of a generated scene: map and rendered views", stegnav::cli::run_scene_sheet},
 };
 
 void print_usage() {

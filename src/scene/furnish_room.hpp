@@ -20,6 +20,7 @@ class RoomFurnisher {
   static float yaw_for(Side side);
 
   void apply(const FurnitureRule& rule, size_t rule_index);
+  bool place_one(const FurnitureRule& rule, size_t rule_index, const CatalogItem& item, int partner);
   bool place_wall(const CatalogItem& item, int group, const Side* only_side, const float* along_hint);
   bool place_center(const CatalogItem& item, float extra_margin, bool rug);
   bool place_hang(const CatalogItem& item);
@@ -32,8 +33,11 @@ class RoomFurnisher {
   bool floor_free(const Rect2& f, bool against_wall, int group) const;
   int add(const CatalogItem& item, const Vec3f& base, float yaw, Mount mount, int support, bool against_wall, int group);
   Side side_of(const PlacedObject& object) const;
+  // Centre of a footprint of `size` whose back touches the wall on `side`.
+  Vec2f against(Side side, float along, const Vec2f& size) const;
 
-  const CatalogItem* pick_item(const char* categories);
+  // Every item of the first of the categories the catalog has, shuffled.
+  std::vector<const CatalogItem*> candidates(const char* categories);
   int find_partner(const char* categories) const;
   bool later_rule_surrounds(size_t rule_index, const std::string& category) const;
   float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(*rng_); }

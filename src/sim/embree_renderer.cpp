@@ -59,12 +59,14 @@ inline void shade_lane(const FrameSetup& f, const RTCRayHit16& rh, int lane, siz
     f.instance[pixel] = 0;
     return;
   }
-  const TriangleShading& tri = f.shading->triangles[rh.hit.primID[lane]];
-  f.instance[pixel] = tri.instance;
+  const unsigned triangle = rh.hit.primID[lane];
+  const TriangleTag tag = f.shading->tags[triangle];
+  f.instance[pixel] = tag.instance;
 
-  const ShadedMaterial& material = f.shading->materials[tri.material];
+  const ShadedMaterial& material = f.shading->materials[tag.material];
   float r = material.base_rgb[0], g = material.base_rgb[1], b = material.base_rgb[2];
   if (material.texels != nullptr) {
+    const TriangleUv& tri = f.shading->uvs[triangle];
     const float u = rh.hit.u[lane], v = rh.hit.v[lane], w = 1.0f - u - v;
     const float tu = w * tri.uv0[0] + u * tri.uv1[0] + v * tri.uv2[0];
     const float tv = w * tri.uv0[1] + u * tri.uv1[1] + v * tri.uv2[1];

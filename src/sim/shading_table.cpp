@@ -20,17 +20,18 @@ ShadingTable::ShadingTable(const SceneAsset& asset) {
   }
 
   const bool has_uv = !mesh.uvs.empty();
-  triangles.resize(mesh.triangle_count());
-  for (size_t t = 0; t < triangles.size(); ++t) {
-    TriangleShading& shading = triangles[t];
-    float* corners[3] = {shading.uv0, shading.uv1, shading.uv2};
+  tags.resize(mesh.triangle_count());
+  uvs.resize(mesh.triangle_count());
+  for (size_t t = 0; t < tags.size(); ++t) {
+    TriangleUv& uv_corners = uvs[t];
+    float* corners[3] = {uv_corners.uv0, uv_corners.uv1, uv_corners.uv2};
     for (int k = 0; k < 3; ++k) {
       const Vec2f uv = has_uv ? mesh.uvs[mesh.indices[3 * t + k]] : Vec2f::Zero();
       corners[k][0] = uv.x();
       corners[k][1] = uv.y();
     }
-    shading.material = mesh.triangle_material[t];
-    shading.instance = asset.instance_of_triangle(t);
+    tags[t].material = mesh.triangle_material[t];
+    tags[t].instance = asset.instance_of_triangle(t);
   }
 }
 

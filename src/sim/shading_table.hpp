@@ -1,6 +1,7 @@
 #pragma once
-// Private to src/sim: per-triangle data the ray-casting renderer needs at a hit,
-// packed so that one hit touches one cache line.
+// Private to src/sim: per-triangle data the ray-casting renderer needs at a
+// hit. Every hit reads the 8-byte tag; only textured materials read the UVs,
+// so an untextured hit touches a quarter of the memory.
 #include <cstdint>
 #include <vector>
 
@@ -9,12 +10,14 @@
 
 namespace stegnav::sim {
 
-struct TriangleShading {
-  float uv0[2], uv1[2], uv2[2];  // texture coordinates of the three corners
-  std::uint32_t material;        // index into ShadingTable::materials
-  std::uint32_t instance;        // semantic instance id, 0 = none
+struct TriangleTag {
+  std::uint32_t material;  // index into ShadingTable::materials
+  std::uint32_t instance;  // semantic instance id, 0 = none
 };
-static_assert(sizeof(TriangleShading) == 32, "one hit, one cache line half");
+
+struct TriangleUv {
+  float uv0[2], uv1[2], uv2[2];  // texture coordinates of the three corners
+};
 
 struct ShadedMaterial {
   float base_rgb[3];                 // base colour factor in [0, 1]
@@ -25,7 +28,8 @@ struct ShadedMaterial {
 
 struct ShadingTable {
   explicit ShadingTable(const SceneAsset& asset);
-  std::vector<TriangleShading> triangles;
+  std::vector<TriangleTag> tags;
+  std::vector<TriangleUv> uvs;
   std::vector<ShadedMaterial> materials;  // points into the asset's textures
 };
 

@@ -22,13 +22,13 @@ TEST_CASE("quaternion and yaw convert both ways", "[core]") {
   }
 }
 
-TEST_CASE("GOAT-Bench [x, y, z, w] rotations give the expected heading", "[core]") {
+TEST_CASE("GOAT-Bench x-y-z-w rotations give the expected heading", "[core]") {
   // a real GOAT-Bench start_rotation: [0, 0.7071, 0, 0.7071] is a 90 degree left turn
   const Quatf q = quat_from_xyzw({0.0, 0.70710678, 0.0, 0.70710678});
   CHECK(yaw_deg_from_quat(q) == Approx(90.0).margin(1e-3));
 }
 
-TEST_CASE("wrap_deg maps into [-180, 180)", "[core]") {
+TEST_CASE("wrap_deg maps into -180..180", "[core]") {
   CHECK(wrap_deg(190.0) == Approx(-170.0));
   CHECK(wrap_deg(-190.0) == Approx(170.0));
   CHECK(wrap_deg(360.0) == Approx(0.0));

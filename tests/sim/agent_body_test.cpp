@@ -67,7 +67,7 @@ TEST_CASE("agent body: a wall blocks a forward step, without sliding", "[sim]") 
   CHECK(body.apply(Action::move_forward).moved);
 }
 
-TEST_CASE("agent body: turns change yaw by 30 degrees, wrapped to [-180, 180)", "[sim]") {
+TEST_CASE("agent body: turns change yaw by 30 degrees, wrapped into -180..180", "[sim]") {
   AgentBody body(room_grid(), {}, standing(at(0, 0, 0), 170.0));
   body.apply(Action::turn_right);
   CHECK(body.state().yaw_deg == Approx(140.0));

@@ -10,7 +10,9 @@
 namespace stegnav::sim {
 
 // What one camera sees. depth is z-depth along the optical axis (in metres),
-// 0 where nothing is hit within max_depth_m; instance is the semantic id, 0 = none.
+// 0 where nothing is hit or the hit lies beyond max_depth_m (a depth sensor's
+// range); rgb and instance still show surfaces beyond it, as a camera would.
+// instance is the semantic id, 0 = none.
 struct Frame {
   RgbImage rgb;
   DepthImage depth;

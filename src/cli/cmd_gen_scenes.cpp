@@ -1,0 +1,169 @@
+// stegnav gen-scenes: procedural furnished houses written in HM3D's layout.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "stegnav/core/json_fields.hpp"
+#include "stegnav/core/version.hpp"
+#include "stegnav/scene/hm3d_writer.hpp"
+#include "stegnav/scene/house_generator.hpp"
+
+namespace stegnav::cli {
+namespace {
+
+constexpr const char* kHelp = R"(usage: stegnav gen-scenes --out DIR --count N --seed S [options]
+
+Generates N furnished houses (scene k from seed S + k) and writes each in
+HM3D's layout under DIR/scenes/<split>/<NNNNN-name>/: <name>.glb (render
+mesh), <name>.semantic.glb, <name>.semantic.txt and <name>.scene_info.json
+(rooms, doors, objects and their relations). Every house is checked with the
+simulator before it is written (each object seen from a navigable point, no
+intersections, all rooms connected); a failing layout is retried with the
+next sub-seed. The same seed always gives byte-identical files. Progress goes
+to stderr; a summary to stdout and to DIR/scenes/<split>/generation.json.
+
+options:
+  --out DIR            output root (created when missing)
+  --count N            number of houses, >= 1
+  --seed S             seed of the first house (a non-negative integer)
+  --catalog NAME       primitives (default, built in), sh3d or both (Sweet Home 3D
+                       models: run scripts/fetch-assets.sh first)
+  --assets DIR         where fetch-assets.sh put the models (default: assets)
+  --category-rules F   SH3D name -> category rules (default: configs/catalog_categories.json)
+  --min-rooms A        fewest rooms a house (default 3)
+  --max-rooms B        most rooms a house (default 12)
+  --split NAME         folder under scenes/ (default: val)
+  --max-attempts K     layouts tried per house before giving up (default 20)
+)";
+
+std::uint64_t parse_seed(const std::string& text) {
+  size_t used = 0;
+  unsigned long long value = 0;
+  try {
+    if (text.empty() || text[0] == '-') throw std::invalid_argument("negative");
+    value = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty()) {
+    throw Error(cat("stegnav gen-scenes: --seed = '", text, "': must be a non-negative integer"));
+  }
+  return value;
+}
+
+std::string format_seconds(double s) {
+  if (s < 90) return cat(static_cast<int>(s + 0.5), " s");
+  if (s < 5400) return cat(static_cast<int>(s / 60 + 0.5), " min");
+  return cat(static_cast<int>(s / 3600 + 0.5), " h");
+}
+
+struct Totals {
+  size_t scenes = 0, rooms = 0, objects = 0, triangles = 0, dropped_items = 0;
+  int attempts = 0;
+  std::map<std::string, int> failures;
+};
+
+nlohmann::json scene_record(const scene::GeneratedHouse& h, const scene::Hm3dScenePaths& paths, double seconds) {
+  return {{"scene", h.name},
+          {"seed", h.seed},
+          {"sub_seed", h.sub_seed},
+          {"glb", paths.glb},
+          {"rooms", h.layout.plan.rooms.size()},
+          {"objects", h.layout.objects.size()},
+          {"dropped_items", h.layout.dropped_items},
+          {"triangles", h.house.mesh.triangle_count()},
+          {"attempts", h.attempts},
+          {"failures_by_reason", h.failures_by_reason},
+          {"failure_details", h.failure_details},
+          {"seconds", std::round(seconds * 1000.0) / 1000.0}};
+}
+
+}  // namespace
+
+int run_gen_scenes(const Arguments& arguments) {
+  Args args("stegnav gen-scenes", arguments);
+  if (args.flag("--help")) {
+    std::printf("%s", kHelp);
+    return 0;
+  }
+  const std::string out_dir = args.required("--out");
+  const int count = args.integer("--count", 0);
+  const std::uint64_t first_seed = parse_seed(args.required("--seed"));
+  scene::GeneratorConfig config;
+  config.catalog = scene::parse_catalog_source(args.value("--catalog").value_or("primitives"));
+  config.assets_dir = args.value("--assets").value_or(config.assets_dir);
+  config.category_rules = args.value("--category-rules").value_or(config.category_rules);
+  config.plan.min_rooms = args.integer("--min-rooms", config.plan.min_rooms);
+  config.plan.max_rooms = args.integer("--max-rooms", config.plan.max_rooms);
+  config.max_attempts = args.integer("--max-attempts", config.max_attempts);
+  const std::string split = args.value("--split").value_or("val");
+  args.finish();
+  if (count < 1) throw Error(cat("stegnav gen-scenes: --count = ", count, ": must be >= 1"));
+  config.validate();
+  scene::hm3d_scene_paths(out_dir, split, scene::scene_name(first_seed));  // checks the split early
+
+  const auto start = std::chrono::steady_clock::now();
+  scene::ModelLoadReport models;
+  const scene::FurnitureCatalog catalog = scene::make_generator_catalog(config, &models);
+  std::fprintf(stderr, "gen-scenes: catalog %s: %zu items, %zu models loaded, %zu failed (%.1f s)\n",
+               std::string(scene::to_string(config.catalog)).c_str(), catalog.items().size(), models.loaded,
+               models.failed.size(), models.seconds);
+
+  Totals totals;
+  nlohmann::json records = nlohmann::json::array();
+  const auto generation_start = std::chrono::steady_clock::now();
+  for (int k = 0; k < count; ++k) {
+    const auto scene_start = std::chrono::steady_clock::now();
+    const scene::GeneratedHouse house = scene::generate_house(first_seed + k, config, catalog);
+    const scene::Hm3dScenePaths paths = scene::write_hm3d_scene(out_dir, split, house.name, house.house, house.info);
+    const auto now = std::chrono::steady_clock::now();
+    const double scene_s = std::chrono::duration<double>(now - scene_start).count();
+    const double elapsed_s = std::chrono::duration<double>(now - generation_start).count();
+
+    totals.scenes += 1;
+    totals.rooms += house.layout.plan.rooms.size();
+    totals.objects += house.layout.objects.size();
+    totals.triangles += house.house.mesh.triangle_count();
+    totals.dropped_items += house.layout.dropped_items;
+    totals.attempts += house.attempts;
+    for (const auto& [reason, n] : house.failures_by_reason) totals.failures[reason] += n;
+    records.push_back(scene_record(house, paths, scene_s));
+
+    const double rate = totals.scenes / elapsed_s;
+    std::fprintf(stderr, "gen-scenes: %zu/%d %s (%zu rooms, %zu objects, %d attempt%s, %.2f s), %.2f scenes/s, ETA %s\n",
+                 totals.scenes, count, house.name.c_str(), house.layout.plan.rooms.size(),
+                 house.layout.objects.size(), house.attempts, house.attempts == 1 ? "" : "s", scene_s, rate,
+                 format_seconds((count - static_cast<int>(totals.scenes)) / rate).c_str());
+  }
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const nlohmann::json summary = {
+      {"stegnav_version", version_string()},
+      {"catalog", std::string(scene::to_string(config.catalog))},
+      {"first_seed", first_seed},
+      {"split", split},
+      {"scenes", totals.scenes},
+      {"rooms", totals.rooms},
+      {"objects", totals.objects},
+      {"triangles", totals.triangles},
+      {"attempts", totals.attempts},
+      {"failures_by_reason", totals.failures},
+      {"dropped_items", totals.dropped_items},
+      {"models_failed", models.failed},
+      {"seconds", std::round(total_s * 1000.0) / 1000.0},
+      {"per_scene", records},
+  };
+  const std::string summary_path = cat(out_dir, "/scenes/", split, "/generation.json");
+  write_json_file(summary_path, summary);
+  std::printf("generated %zu scenes in %s/scenes/%s: %zu rooms, %zu objects, %zu triangles, %d attempts "
+              "(%d retried), %zu models failed to load, %.1f s\n",
+              totals.scenes, out_dir.c_str(), split.c_str(), totals.rooms, totals.objects, totals.triangles,
+              totals.attempts, totals.attempts - static_cast<int>(totals.scenes), models.failed.size(), total_s);
+  return 0;
+}
+
+}  // namespace stegnav::cli
