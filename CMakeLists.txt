@@ -21,13 +21,14 @@ find_package(TBB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
 # One library per pipeline stage; its links say which stages it may use.
 function(stegnav_stage_library stage)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/*.cpp)
-  add_library(stegnav_${stage} STATIC ${sources})
+  add_library(stegnav_${stage} STATIC ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/src/stage_anchor.cpp)
   target_include_directories(stegnav_${stage} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endfunction()
@@ -55,12 +56,17 @@ target_link_libraries(stegnav_sim PUBLIC stegnav_core
                                   PRIVATE embree assimp::assimp TBB::tbb PkgConfig::OSMESA)
 
 stegnav_stage_library(scene)
-target_link_libraries(stegnav_scene PUBLIC stegnav_sim stegnav_core)
+target_link_libraries(stegnav_scene PUBLIC stegnav_sim stegnav_core PRIVATE OpenCV::imgproc OpenCV::core)
+
+# episodes (GOAT-Bench / ObjectNav files), the episode generator and the metrics
+stegnav_stage_library(dataset)
+target_link_libraries(stegnav_dataset PUBLIC stegnav_scene stegnav_sim stegnav_core PRIVATE ZLIB::ZLIB)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(stegnav ${cli_sources})
 target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(stegnav PRIVATE stegnav_scene stegnav_sim stegnav_core OpenCV::imgproc OpenCV::core)
+target_link_libraries(stegnav PRIVATE stegnav_dataset stegnav_scene stegnav_sim stegnav_core
+                              OpenCV::imgproc OpenCV::core)
 
 if(STEGNAV_BUILD_TESTS)
   enable_testing()
@@ -91,6 +97,7 @@ if(STEGNAV_BUILD_TESTS)
   stegnav_stage_tests(core stegnav_core)
   stegnav_stage_tests(scene stegnav_scene)
   stegnav_stage_tests(sim stegnav_sim)
+  stegnav_stage_tests(dataset stegnav_dataset)
   stegnav_stage_tests(cli stegnav_sim)
   if(TARGET test_cli)
     add_dependencies(test_cli stegnav)

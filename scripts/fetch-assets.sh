@@ -99,4 +99,14 @@ for obj in "$resources"/*.obj; do
   fi
 done
 
+# A few OBJ files hold "faces" of one or two vertices (points and lines, no
+# surface), which assimp 5.2's OBJ importer mislabels so that its validation
+# rejects the whole model. Drop those lines; the surfaces are untouched.
+while IFS= read -r -d '' obj; do
+  if awk '$1 == "f" && NF < 4 { found = 1; exit } END { exit !found }' "$obj"; then
+    awk '!($1 == "f" && NF < 4)' "$obj" > "$obj.tmp" && mv "$obj.tmp" "$obj"
+    echo "fetch-assets: dropped point and line faces from ${obj#"$sh3d"/}"
+  fi
+done < <(find "$sh3d/default" "$sh3d/furniture" -name '*.obj' -print0)
+
 echo "fetch-assets: done: default catalog + $count libraries in $sh3d ($(du -sh "$sh3d" | cut -f1))"

@@ -38,6 +38,7 @@ bool inside(const Rect2& outer, const Rect2& r) {
 constexpr float kEyeHeight_m = 1.5f;   // centre height of hung pictures and mirrors
 constexpr float kHangCeiling_m = 2.45f;  // hung objects stay below this
 constexpr float kMaxOnSurfaceHeight_m = 0.9f;  // no floor lamp on a nightstand
+constexpr float kChairDepth_m = 0.5f;          // kept around a table for its chairs
 
 }  // namespace
 
@@ -131,7 +132,9 @@ bool RoomFurnisher::place_one(const FurnitureRule& rule, size_t rule_index, cons
   switch (rule.placement) {
     case Placement::wall: return place_wall(item, -1, nullptr, nullptr);
     case Placement::center:
-      return place_center(item, later_rule_surrounds(rule_index, item.category) ? 0.6f : 0.0f, false);
+      // room for the chairs that will surround it, else at least a passage
+      return (later_rule_surrounds(rule_index, item.category) && place_center(item, kChairDepth_m, false)) ||
+             place_center(item, 0.0f, false);
     case Placement::rug: return place_center(item, 0.0f, true);
     case Placement::hang: return place_hang(item);
     case Placement::on_surface: return item.size_m.y() <= kMaxOnSurfaceHeight_m && place_surface(item, partner);

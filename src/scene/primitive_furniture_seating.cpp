@@ -80,10 +80,11 @@ void build_stool(PartBuilder* b) {
     b->cylinder("seat", b->main(), {0.0f, h - 0.04f, 0.0f}, hx, 0.04f);
     return;
   }
-  b->cylinder("base", b->trim(), {0.0f, 0.0f, 0.0f}, 0.8f * hx, 0.03f);
-  b->cylinder("column", b->trim(), {0.0f, 0.03f, 0.0f}, 0.025f, h - 0.1f);
-  b->cylinder("footrest", b->trim(), {0.0f, 0.3f * h, 0.0f}, 0.6f * hx, 0.02f);
-  b->cylinder("seat", b->main(), {0.0f, h - 0.07f, 0.0f}, hx, 0.07f);
+  const float seat_t = 0.08f;
+  b->cylinder("base", b->trim(), {0.0f, 0.0f, 0.0f}, 0.6f * hx, 0.03f);
+  b->cylinder("column", b->trim(), {0.0f, 0.03f, 0.0f}, 0.025f, h - seat_t - 0.03f);
+  b->cylinder("footrest", b->trim(), {0.0f, 0.3f * h, 0.0f}, 0.45f * hx, 0.02f);
+  b->cylinder("seat", b->main(), {0.0f, h - seat_t, 0.0f}, hx, seat_t);
 }
 
 // A plank seat on two slab legs; shape 1 adds a backrest.

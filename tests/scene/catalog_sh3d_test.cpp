@@ -116,7 +116,7 @@ TEST_CASE("sh3d catalog: a library laid out as fetch-assets.sh does", "[catalog]
   REQUIRE(loaded.items().size() == 2);
   CHECK(loaded.find("Test#chair") == nullptr);
   CHECK(loaded.find("sh3d-testlib#2") != nullptr);
-  CHECK(loaded.items()[0].color_name == "white");  // the OBJ's default material
+  CHECK(loaded.items()[0].color_name == "grey");  // assimp's default material, 0.6 grey
   CHECK(&loaded.model(loaded.items()[0]) == &mesh);  // the cache is shared
 }
 
@@ -178,6 +178,33 @@ TEST_CASE("sh3d catalog: the real Sweet Home 3D catalogs (when fetched)", "[cata
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   WARN("sh3d catalog: loaded " << loaded << " models in " << seconds << " s");
+}
+
+// Hidden (run with "[.measure]"): loads every mapped model of the real
+// catalogs and reports failures and time, for docs/catalogs.md.
+TEST_CASE("sh3d catalog: measure loading every mapped model", "[.measure]") {
+  const std::string assets = test::source_dir() + "/assets";
+  if (!fs::is_directory(assets + "/sh3d")) {
+    WARN("SKIPPED: no Sweet Home 3D assets in " << assets << "/sh3d (run scripts/fetch-assets.sh)");
+    return;
+  }
+  const CategoryRules rules = CategoryRules::read_file(test::source_dir() + "/configs/catalog_categories.json");
+  ModelLoadReport report;
+  const FurnitureCatalog loaded = preload_models(load_sh3d_catalog(assets, rules), &report);
+  std::ostringstream failed;
+  for (const std::string& failure : report.failed) failed << "  " << failure << "\n";
+  std::map<std::string, std::map<std::string, int>> colors;
+  for (const CatalogItem& item : loaded.items()) {
+    if (!item.category.empty()) ++colors[item.category][item.color_name];
+  }
+  std::ostringstream by_category;
+  for (const auto& [category, names] : colors) {
+    by_category << category << ":";
+    for (const auto& [name, count] : names) by_category << " " << name << " " << count;
+    by_category << "\n";
+  }
+  WARN("loaded " << report.loaded << " mapped models in " << report.seconds << " s; " << report.failed.size()
+                 << " failed:\n" << failed.str() << "colours:\n" << by_category.str());
 }
 
 }  // namespace

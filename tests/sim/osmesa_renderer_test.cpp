@@ -2,7 +2,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -261,37 +260,6 @@ TEST_CASE("osmesa: a bad render config is an error naming the field", "[sim]") {
   config.max_depth_m = 0.0;
   CHECK_THROWS_WITH(make_renderer(RendererKind::osmesa, caster, config),
                     Catch::Contains("render.max_depth_m = 0"));
-}
-
-}  // namespace stegnav::sim
-
-namespace stegnav::sim {
-
-// Hidden (run with "[bench]"): frames per second on about 300k triangles.
-TEST_CASE("osmesa: frame rate on a 300k-triangle scene", "[.][bench]") {
-  const RayCasterPtr caster = caster_for(test::make_tessellated_scene(300000));
-  WARN(caster->scene().mesh.triangle_count() << " triangles");
-  for (const RendererKind kind : {RendererKind::osmesa, RendererKind::embree}) {
-    const auto setup_start = std::chrono::steady_clock::now();
-    auto renderer = make_renderer(kind, caster);
-    const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
-    for (const auto& [width, height] : {std::pair{256, 256}, std::pair{640, 480}}) {
-      const Camera camera = camera_at(Vec3f(0.0f, 1.25f, 3.6f), 0.0, -15.0, width, height, 90.0);
-      Frame frame;
-      for (int i = 0; i < 3; ++i) renderer->render(camera, &frame);  // warm up
-      int frames = 0;
-      const auto start = std::chrono::steady_clock::now();
-      double elapsed_s = 0.0;
-      while (frames < 10 || elapsed_s < 3.0) {
-        renderer->render(camera, &frame);
-        ++frames;
-        elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      }
-      WARN(renderer->name() << " " << width << "x" << height << ": " << frames / elapsed_s << " frames/s ("
-                            << frames << " frames; setup " << setup_s << " s)");
-      CHECK(frame.depth.at(width / 2, height / 2) > 0.0f);
-    }
-  }
 }
 
 }  // namespace stegnav::sim
