@@ -94,8 +94,8 @@ TEST_CASE("house mesh: walls close the corners and leave the doors open under a 
   const auto boxes = scene::structure_boxes(layout.plan, config);
   REQUIRE(boxes.size() == layout.plan.walls.size() + layout.plan.doors.size());
   for (const scene::Room& room : layout.plan.rooms) {
-    const Rect2& r = room.rect;
-    for (const Vec2f& c : {Vec2f(r.x0, r.z0), Vec2f(r.x1, r.z0), Vec2f(r.x0, r.z1), Vec2f(r.x1, r.z1)}) {
+    const scene::Rect2& r = room.rect;
+    for (const Vec2f& c : std::vector<Vec2f>{{r.x0, r.z0}, {r.x1, r.z0}, {r.x0, r.z1}, {r.x1, r.z1}}) {
       // the corner's whole square of wall, outer corners included (1 mm inset)
       for (float dx : {-0.045f, 0.0f, 0.045f}) {
         for (float dz : {-0.045f, 0.0f, 0.045f}) CHECK(inside_any(boxes, Vec3f(c.x() + dx, 1.0f, c.y() + dz)));
@@ -105,7 +105,7 @@ TEST_CASE("house mesh: walls close the corners and leave the doors open under a 
   for (const scene::Door& door : layout.plan.doors) {
     const Vec2f c = door.center_xz;
     const Vec2f edge = door.along_x ? Vec2f(0.5f * door.width_m - 0.01f, 0.0f) : Vec2f(0.0f, 0.5f * door.width_m - 0.01f);
-    for (const Vec2f& p : {c, c + edge, c - edge}) {
+    for (const Vec2f& p : std::vector<Vec2f>{c, c + edge, c - edge}) {
       CHECK_FALSE(inside_any(boxes, Vec3f(p.x(), 1.0f, p.y())));
       CHECK_FALSE(inside_any(boxes, Vec3f(p.x(), 2.05f, p.y())));
       CHECK(inside_any(boxes, Vec3f(p.x(), 2.3f, p.y())));

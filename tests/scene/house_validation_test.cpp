@@ -44,7 +44,7 @@ TEST_CASE("house validation: the hand-made house passes, with view points near e
   for (size_t i = 0; i < layout.objects.size(); ++i) {
     INFO("object " << i);
     REQUIRE_FALSE(v.view_points_m[i].empty());
-    const Rect2 f = layout.objects[i].footprint();
+    const scene::Rect2 f = layout.objects[i].footprint();
     for (const Vec3f& p : v.view_points_m[i]) {
       const sim::NavNodeId node = v.grid->node_at(p);
       REQUIRE(node != sim::kNoNavNode);

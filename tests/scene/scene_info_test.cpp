@@ -35,7 +35,7 @@ TEST_CASE("scene info: rooms, doors and objects of the house", "[house]") {
   CHECK(s.info.wall_height_m == Approx(2.6));
   REQUIRE(s.info.rooms.size() == 2);
   const scene::RoomInfo& room = s.info.rooms[0];
-  const Rect2& rect = s.layout.plan.rooms[0].rect;
+  const scene::Rect2& rect = s.layout.plan.rooms[0].rect;
   CHECK(room.type == scene::to_string(s.layout.plan.rooms[0].type));
   CHECK(room.area_m2 == Approx(rect.area()));
   REQUIRE(room.polygon_xz.size() == 4);
