@@ -22,6 +22,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(CURL REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
@@ -62,10 +63,14 @@ target_link_libraries(stegnav_scene PUBLIC stegnav_sim stegnav_core PRIVATE Open
 stegnav_stage_library(dataset)
 target_link_libraries(stegnav_dataset PUBLIC stegnav_scene stegnav_sim stegnav_core PRIVATE ZLIB::ZLIB)
 
+# the agent side: never links sim, scene, dataset or eval (no ground truth)
+stegnav_stage_library(vlm)
+target_link_libraries(stegnav_vlm PUBLIC stegnav_core PRIVATE CURL::libcurl OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(stegnav ${cli_sources})
 target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(stegnav PRIVATE stegnav_dataset stegnav_scene stegnav_sim stegnav_core
+target_link_libraries(stegnav PRIVATE stegnav_vlm stegnav_dataset stegnav_scene stegnav_sim stegnav_core
                               OpenCV::imgproc OpenCV::core)
 
 if(STEGNAV_BUILD_TESTS)
@@ -98,6 +103,7 @@ if(STEGNAV_BUILD_TESTS)
   stegnav_stage_tests(scene stegnav_scene)
   stegnav_stage_tests(sim stegnav_sim)
   stegnav_stage_tests(dataset stegnav_dataset)
+  stegnav_stage_tests(vlm stegnav_vlm)
   stegnav_stage_tests(cli stegnav_sim)
   if(TARGET test_cli)
     add_dependencies(test_cli stegnav)

@@ -109,4 +109,13 @@ while IFS= read -r -d '' obj; do
   fi
 done < <(find "$sh3d/default" "$sh3d/furniture" -name '*.obj' -print0)
 
+# Trailing blanks after a texture name in a .mtl file become part of the name
+# for assimp ("Plain001.jpg<TAB><TAB>"): trim them.
+while IFS= read -r -d '' mtl; do
+  if grep -q '[[:blank:]]$' "$mtl"; then
+    sed -i 's/[[:blank:]]*$//' "$mtl"
+    echo "fetch-assets: trimmed trailing blanks in ${mtl#"$sh3d"/}"
+  fi
+done < <(find "$sh3d/default" "$sh3d/furniture" -name '*.mtl' -print0)
+
 echo "fetch-assets: done: default catalog + $count libraries in $sh3d ($(du -sh "$sh3d" | cut -f1))"

@@ -1,6 +1,7 @@
 // stegnav gen-scenes: procedural furnished houses written in HM3D's layout.
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -32,8 +33,9 @@ options:
   --seed S             seed of the first house (a non-negative integer)
   --catalog NAME       primitives (default, built in), sh3d or both (Sweet Home 3D
                        models: run scripts/fetch-assets.sh first)
-  --assets DIR         where fetch-assets.sh put the models (default: assets)
-  --category-rules F   SH3D name -> category rules (default: configs/catalog_categories.json)
+  --assets DIR         where fetch-assets.sh put the models (default: assets, in the current folder)
+  --category-rules F   SH3D name -> category rules (default: configs/catalog_categories.json,
+                       in the current folder)
   --min-rooms A        fewest rooms a house (default 3)
   --max-rooms B        most rooms a house (default 12)
   --split NAME         folder under scenes/ (default: val)
@@ -67,7 +69,8 @@ struct Totals {
   std::map<std::string, int> failures;
 };
 
-nlohmann::json scene_record(const scene::GeneratedHouse& h, const scene::Hm3dScenePaths& paths, double seconds) {
+nlohmann::json scene_record(const scene::GeneratedHouse& h, const scene::Hm3dScenePaths& paths, double seconds,
+                            double cpu_seconds) {
   return {{"scene", h.name},
           {"seed", h.seed},
           {"sub_seed", h.sub_seed},
@@ -79,7 +82,8 @@ nlohmann::json scene_record(const scene::GeneratedHouse& h, const scene::Hm3dSce
           {"attempts", h.attempts},
           {"failures_by_reason", h.failures_by_reason},
           {"failure_details", h.failure_details},
-          {"seconds", std::round(seconds * 1000.0) / 1000.0}};
+          {"seconds", std::round(seconds * 1000.0) / 1000.0},
+          {"cpu_seconds", std::round(cpu_seconds * 1000.0) / 1000.0}};
 }
 
 }  // namespace
@@ -118,6 +122,7 @@ int run_gen_scenes(const Arguments& arguments) {
   const auto generation_start = std::chrono::steady_clock::now();
   for (int k = 0; k < count; ++k) {
     const auto scene_start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     const scene::GeneratedHouse house = scene::generate_house(first_seed + k, config, catalog);
     const scene::Hm3dScenePaths paths = scene::write_hm3d_scene(out_dir, split, house.name, house.house, house.info);
     const auto now = std::chrono::steady_clock::now();
@@ -131,7 +136,8 @@ int run_gen_scenes(const Arguments& arguments) {
     totals.dropped_items += house.layout.dropped_items;
     totals.attempts += house.attempts;
     for (const auto& [reason, n] : house.failures_by_reason) totals.failures[reason] += n;
-    records.push_back(scene_record(house, paths, scene_s));
+    const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    records.push_back(scene_record(house, paths, scene_s, cpu_s));
 
     const double rate = totals.scenes / elapsed_s;
     std::fprintf(stderr, "gen-scenes: %zu/%d %s (%zu rooms, %zu objects, %d attempt%s, %.2f s), %.2f scenes/s, ETA %s\n",

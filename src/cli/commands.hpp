@@ -15,5 +15,7 @@ int run_navgrid(const Arguments& args);
 int run_bench(const Arguments& args);
 int run_gen_scenes(const Arguments& args);
 int run_scene_sheet(const Arguments& args);
+int run_dataset(const Arguments& args);
+int run_gen_episodes(const Arguments& args);
 
 }  // namespace stegnav::cli

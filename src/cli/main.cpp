@@ -23,6 +23,8 @@ const Command kCommands[] = {
     {"bench", "benchmarks (bench render: frames/s of the renderers)", stegnav::cli::run_bench},
     {"gen-scenes", "generate furnished houses in HM3D's file layout", stegnav::cli::run_gen_scenes},
     {"scene-sheet", "contact sheet of a generated scene: map and rendered views", stegnav::cli::run_scene_sheet},
+    {"dataset", "dataset stats: what a GOAT-Bench or ObjectNav episode split holds", stegnav::cli::run_dataset},
+    {"gen-episodes", "generate GOAT-Bench or ObjectNav episodes for generated scenes", stegnav::cli::run_gen_episodes},
 };
 
 void print_usage() {

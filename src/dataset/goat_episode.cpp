@@ -72,6 +72,10 @@ std::vector<const GoalInstance*> accepted_instances(const GoatFile& file, const 
                       ": out of range, \"", instance.object_id.str(), "\" has ", instance.image_goals.size(),
                       " image_goals"));
     }
+    if (subtask.modality == Modality::description && instance.lang_desc.empty()) {
+      throw Error(cat(episode_context(file, episode), "tasks[", task, "][2] = \"", instance.object_id.str(),
+                      "\": a description task's instance needs a lang_desc"));
+    }
     accepted.push_back(&instance);
     return accepted;
   }

@@ -12,7 +12,8 @@ void fit_to_size(const Eigen::Matrix3f& rotation, const Vec3f& size_m, const std
   for (Vec3f& p : mesh->positions_m) p = rotation * p;
   // a mirror turns counter-clockwise faces clockwise: swap two corners back
   if (rotation.determinant() < 0.0f) {
-    for (size_t t = 0; t < mesh->triangle_count(); ++t) std::swap(mesh->indices[3 * t + 1], mesh->indices[3 * t + 2]);
+    for (size_t t = 0; t < mesh->triangle_count(); ++t)
+      std::swap(mesh->indices[3 * t + 1], mesh->indices[3 * t + 2]);
   }
   const Box3f bounds = mesh->bounds();
   const Vec3f extent = bounds.size_m();

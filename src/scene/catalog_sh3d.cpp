@@ -59,7 +59,8 @@ class ItemReader {
   bool flag(const char* name) const {
     const std::string value = text(name, "false");
     if (value != "true" && value != "false") {
-      throw Error(cat(properties_.where(key(name)), ": ", key(name), " = '", value, "': expected true or false"));
+      throw Error(
+          cat(properties_.where(key(name)), ": ", key(name), " = '", value, "': expected true or false"));
     }
     return value == "true";
   }

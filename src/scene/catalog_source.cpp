@@ -20,7 +20,8 @@ std::string_view to_string(CatalogSource source) {
   return "?";
 }
 
-FurnitureCatalog make_catalog(CatalogSource source, const std::string& assets_dir, const CategoryRules& rules) {
+FurnitureCatalog make_catalog(CatalogSource source, const std::string& assets_dir,
+                              const CategoryRules& rules) {
   switch (source) {
     case CatalogSource::primitives: return make_primitive_catalog();
     case CatalogSource::sh3d: return load_sh3d_catalog(assets_dir, rules);

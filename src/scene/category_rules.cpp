@@ -113,7 +113,8 @@ int CategoryRules::matching_rule(const std::string& item_name, const std::string
   return -1;
 }
 
-std::string CategoryRules::category_of(const std::string& item_name, const std::string& catalog_category) const {
+std::string CategoryRules::category_of(const std::string& item_name,
+                                       const std::string& catalog_category) const {
   const int rule = matching_rule(item_name, catalog_category);
   return rule < 0 ? std::string() : rules_[rule].category;
 }

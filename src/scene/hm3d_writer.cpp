@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <future>
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/scene/glb_writer.hpp"
@@ -75,12 +76,21 @@ Hm3dScenePaths write_hm3d_scene(const std::string& root, const std::string& spli
   std::filesystem::create_directories(paths.dir, error);
   if (error) throw Error(cat(paths.dir, ": cannot create folder: ", error.message()));
 
+  // the two meshes are encoded in parallel (each file's bytes do not depend on it)
+  auto semantic = std::async(std::launch::async, [&] {
+    GlbWriteOptions semantic_options;
+    semantic_options.write_textures = false;
+    write_glb(paths.semantic_glb, make_semantic_mesh(house), semantic_options);
+  });
   GlbWriteOptions render_options;
   render_options.write_vertex_colors = false;
-  write_glb(paths.glb, house.mesh, render_options);
-  GlbWriteOptions semantic_options;
-  semantic_options.write_textures = false;
-  write_glb(paths.semantic_glb, make_semantic_mesh(house), semantic_options);
+  try {
+    write_glb(paths.glb, house.mesh, render_options);
+  } catch (...) {
+    semantic.wait();
+    throw;
+  }
+  semantic.get();  // rethrows a failure of the semantic mesh
   sim::write_semantic_txt(paths.semantic_txt, house.semantics);
   write_scene_info(paths.scene_info, info);
   return paths;

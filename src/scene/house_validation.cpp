@@ -24,6 +24,17 @@ bool overlap(const Box3f& a, const Box3f& b) {
          (b.min_m.array() < a.max_m.array()).all();
 }
 
+// The mesh without textures and UVs: what ray casting needs, cheaper to copy.
+TriangleMesh geometry_only(const TriangleMesh& mesh) {
+  TriangleMesh out;
+  out.positions_m = mesh.positions_m;
+  out.indices = mesh.indices;
+  out.triangle_material = mesh.triangle_material;
+  out.materials = mesh.materials;
+  for (Material& material : out.materials) material.texture = -1;
+  return out;
+}
+
 std::string name_of(const HouseLayout& layout, const HouseMesh& house, int object) {
   return cat("object ", object, " (", layout.objects[object].item->category, ", id ", house.object_instance[object], ")");
 }
@@ -135,7 +146,7 @@ HouseValidation validate_house(const std::string& name, const HouseLayout& layou
   const auto start = std::chrono::steady_clock::now();
   HouseValidation out;
   out.caster = std::make_shared<const sim::RayCaster>(
-      sim::make_scene_asset(name, house.mesh, house.triangle_instance, house.semantics));
+      sim::make_scene_asset(name, geometry_only(house.mesh), house.triangle_instance, house.semantics));
   check_intersections(layout, house, mesh_config, config, &out.problems);
   try {
     out.grid = std::make_shared<const sim::NavGrid>(sim::NavGrid::build(*out.caster, config.nav));

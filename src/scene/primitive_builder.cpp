@@ -57,54 +57,85 @@ void PartBuilder::corner_legs(const std::string& part, const Vec3f& color, float
   }
 }
 
+namespace {
+
+// The carcass box of a case: x in [-x, x], y in [bottom, top], z in [back, front].
+struct Carcass {
+  float x = 0.0f, bottom = 0.0f, top = 0.0f, back = 0.0f, front = 0.0f;
+};
+
+// Back, sides and shelves (the bottom and top boards included) of an open case.
+void add_shelves(const Carcass& c, int shelves, PartBuilder* b) {
+  const float t = 0.02f;  // board thickness (in metres)
+  b->box("carcass", b->main(), {-c.x, c.bottom, c.back}, {c.x, c.top, c.back + t});
+  b->box("carcass", b->main(), {-c.x, c.bottom, c.back}, {-c.x + t, c.top, c.front});
+  b->box("carcass", b->main(), {c.x - t, c.bottom, c.back}, {c.x, c.top, c.front});
+  for (int s = 0; s <= shelves + 1; ++s) {
+    const float y = c.bottom + (c.top - c.bottom - t) * s / (shelves + 1);
+    b->box("shelf", b->main(), {-c.x + t, y, c.back + t}, {c.x - t, y + t, c.front});
+  }
+}
+
+// A handle on the front [lo, hi] (x, y), standing out from z0 to z1: doors
+// side by side get vertical bars by their meeting edges, drawers a bar (or a
+// knob) near their top edge.
+void add_handle(const CaseStyle& style, int column, const Vec2f& lo, const Vec2f& hi, float z0, float z1,
+                PartBuilder* b) {
+  const bool doors = style.rows == 1 && style.columns > 1;
+  Vec2f center(0.5f * (lo.x() + hi.x()), hi.y() - std::min(0.06f, 0.3f * (hi.y() - lo.y())));
+  Vec2f half(0.06f, 0.008f);
+  if (doors) {
+    center = Vec2f(column % 2 == 0 ? hi.x() - 0.05f : lo.x() + 0.05f, 0.5f * (lo.y() + hi.y()));
+    half = Vec2f(0.008f, 0.06f);
+  }
+  if (style.round_knobs) half = Vec2f(0.012f, 0.012f);
+  b->box("handle", b->trim(), {center.x() - half.x(), center.y() - half.y(), z0},
+         {center.x() + half.x(), center.y() + half.y(), z1});
+}
+
+// rows x columns of fronts with small gaps, each with its handle, in front of the carcass.
+void add_fronts(const CaseStyle& style, const Carcass& c, float front_t, PartBuilder* b) {
+  const float gap = 0.006f;
+  const float cell_w = 2.0f * c.x / style.columns;
+  const float cell_h = (c.top - c.bottom) / style.rows;
+  for (int r = 0; r < style.rows; ++r) {
+    for (int col = 0; col < style.columns; ++col) {
+      const Vec2f lo(-c.x + col * cell_w + gap, c.bottom + r * cell_h + gap);
+      const Vec2f hi(lo.x() + cell_w - 2.0f * gap, lo.y() + cell_h - 2.0f * gap);
+      b->box("front", b->main(), {lo.x(), lo.y(), c.front}, {hi.x(), hi.y(), c.front + 0.5f * front_t});
+      add_handle(style, col, lo, hi, c.front + 0.5f * front_t, c.front + front_t, b);
+    }
+  }
+}
+
+}  // namespace
+
 void build_case(const CaseStyle& style, PartBuilder* b) {
   const float hx = b->hx(), hz = b->hz(), h = b->h();
   const float front_t = 0.02f;  // fronts and handles stand this far out of the carcass
-  const bool top = style.top_thickness_m > 0.0f;
-  const float inset = top ? 0.02f : 0.0f;  // a worktop overhangs the carcass
-  const float body_top = h - style.top_thickness_m;
-  const float body_bottom = style.leg_height_m;
-  const float front_z = hz - inset - front_t;  // the carcass front
-  // support: legs, or a plinth recessed under the carcass
+  const bool worktop = style.top_thickness_m > 0.0f;
+  const float inset = worktop ? 0.02f : 0.0f;  // a worktop overhangs the carcass
+  const bool open = style.shelves > 0;
+  Carcass c;
+  c.x = hx - inset;
+  c.back = -hz + inset;
+  c.front = open ? hz - inset : hz - inset - front_t;
+  c.top = h - style.top_thickness_m;
+  // support: four legs, or a plinth recessed under the carcass
   if (style.leg_height_m > 0.0f) {
-    b->corner_legs("leg", b->trim(), hx - inset, hz - inset, 0.04f, body_bottom, true);
+    b->corner_legs("leg", b->trim(), c.x, hz - inset, 0.04f, style.leg_height_m, true);
+    c.bottom = style.leg_height_m;
+  } else {
+    c.bottom = 0.08f;
+    b->box("plinth", b->trim(), {-c.x + 0.03f, 0.0f, c.back}, {c.x - 0.03f, c.bottom, c.front - 0.04f});
   }
-  const float plinth = style.leg_height_m > 0.0f ? 0.0f : 0.08f;
-  if (plinth > 0.0f) b->box("plinth", b->trim(), {-hx + inset + 0.03f, 0.0f, -hz + inset}, {hx - inset - 0.03f, plinth, front_z - 0.04f});
-  const float carcass_bottom = body_bottom + plinth;
-  const Vec3f lo(-hx + inset, carcass_bottom, -hz + inset);
-  if (top) b->box("worktop", b->trim(), {-hx, body_top, -hz}, {hx, h, hz});
-  if (style.shelves > 0) {
-    // open case: back, sides, top, bottom and shelves
-    const float t = 0.02f;
-    const float shelf_front = hz - inset;
-    b->box("carcass", b->main(), lo, {hx - inset, body_top, -hz + inset + t});
-    b->box("carcass", b->main(), lo, {-hx + inset + t, body_top, shelf_front});
-    b->box("carcass", b->main(), {hx - inset - t, carcass_bottom, -hz + inset}, {hx - inset, body_top, shelf_front});
-    for (int s = 0; s <= style.shelves + 1; ++s) {
-      const float y = carcass_bottom + (body_top - carcass_bottom - t) * s / (style.shelves + 1);
-      b->box("shelf", b->main(), {-hx + inset + t, y, -hz + inset + t}, {hx - inset - t, y + t, shelf_front});
-    }
+  if (worktop) b->box("worktop", b->trim(), {-hx, c.top, -hz}, {hx, h, hz});
+  if (open) {
+    add_shelves(c, style.shelves, b);
     return;
   }
-  b->box("carcass", b->main(), lo, {hx - inset, body_top, front_z});
-  // fronts with a small gap, each with its handle
-  const float gap = 0.006f;
-  const float cell_w = (2.0f * (hx - inset)) / style.columns;
-  const float cell_h = (body_top - carcass_bottom) / style.rows;
-  for (int r = 0; r < style.rows; ++r) {
-    for (int c = 0; c < style.columns; ++c) {
-      const float x0 = -hx + inset + c * cell_w + gap, x1 = x0 + cell_w - 2.0f * gap;
-      const float y0 = carcass_bottom + r * cell_h + gap, y1 = y0 + cell_h - 2.0f * gap;
-      b->box("front", b->main(), {x0, y0, front_z}, {x1, y1, front_z + 0.5f * front_t});
-      const float cx = style.columns > 1 && style.rows == 1 ? (c % 2 == 0 ? x1 - 0.05f : x0 + 0.05f) : 0.5f * (x0 + x1);
-      const float cy = style.rows == 1 && style.columns > 1 ? 0.5f * (y0 + y1) : y1 - std::min(0.06f, 0.3f * cell_h);
-      const Vec3f half = style.round_knobs ? Vec3f(0.012f, 0.012f, 0.0f) : Vec3f(0.06f, 0.008f, 0.0f);
-      const Vec3f along = style.rows == 1 && style.columns > 1 && !style.round_knobs ? Vec3f(0.008f, 0.06f, 0.0f) : half;
-      b->box("handle", b->trim(), Vec3f(cx, cy, front_z + 0.5f * front_t) - along,
-             Vec3f(cx, cy, front_z + front_t) + along);
-    }
-  }
+  b->box("carcass", b->main(), {-c.x, c.bottom, c.back}, {c.x, c.top, c.front});
+  add_fronts(style, c, front_t, b);
 }
 
 }  // namespace stegnav::scene

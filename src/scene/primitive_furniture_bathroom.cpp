@@ -18,7 +18,8 @@ void build_toilet(PartBuilder* b) {
   const float bowl_z0 = -hz + tank_d - 0.04f;
   const float rz = 0.5f * (hz - bowl_z0);
   const Vec3f bowl_center(0.0f, seat_y - 0.12f, hz - rz);
-  b->frustum("pedestal", b->main(), {0.0f, 0.0f, bowl_center.z() - 0.05f}, Axis::y, 0.12f, 0.1f, bowl_center.y());
+  b->frustum("pedestal", b->main(), {0.0f, 0.0f, bowl_center.z() - 0.05f}, Axis::y, 0.12f, 0.1f,
+             bowl_center.y());
   b->ellipsoid("bowl", b->main(), bowl_center, {0.9f * hx, 0.12f, rz});
   b->box("seat", b->trim(), {-0.9f * hx, seat_y - 0.02f, bowl_z0 + 0.02f}, {0.9f * hx, seat_y, hz - 0.01f});
   b->box("button", kSteel, {-0.03f, h - 0.005f, -hz + 0.06f}, {0.03f, h, -hz + 0.12f});
@@ -68,7 +69,8 @@ void build_towel(PartBuilder* b) {
   }
   for (int k = 0; k < 3; ++k) {
     const float inset = 0.01f * (k % 2);
-    b->box("towel", b->main(), {-hx + inset, k * h / 3.0f, -hz + inset}, {hx - inset, (k + 1) * h / 3.0f, hz - inset});
+    b->box("towel", b->main(), {-hx + inset, k * h / 3.0f, -hz + inset},
+           {hx - inset, (k + 1) * h / 3.0f, hz - inset});
   }
 }
 

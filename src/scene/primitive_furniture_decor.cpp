@@ -54,8 +54,10 @@ void build_rug(PartBuilder* b) {
 
 // Clock hands on a face (twelve and three o'clock), at z = front.
 void clock_hands(PartBuilder* b, const Vec3f& center, float radius, float front) {
-  b->box("hands", kBlack, {center.x() - 0.006f, center.y(), front}, {center.x() + 0.006f, center.y() + 0.8f * radius, front + 0.004f});
-  b->box("hands", kBlack, {center.x(), center.y() - 0.006f, front}, {center.x() + 0.6f * radius, center.y() + 0.006f, front + 0.004f});
+  b->box("hands", kBlack, {center.x() - 0.006f, center.y(), front},
+         {center.x() + 0.006f, center.y() + 0.8f * radius, front + 0.004f});
+  b->box("hands", kBlack, {center.x(), center.y() - 0.006f, front},
+         {center.x() + 0.6f * radius, center.y() + 0.006f, front + 0.004f});
 }
 
 // shape 0: a round wall clock (width = height); 1: a long-case clock.

@@ -76,7 +76,8 @@ void build_stove(PartBuilder* b) {
   const float middle = 0.5f * (front - hz);
   for (float sx : {-1.0f, 1.0f}) {
     for (float sz : {-1.0f, 1.0f}) {
-      b->cylinder("burner", kBlack, {sx * rx, top, middle + sz * rz}, b->variant().shape == 1 ? 0.09f : 0.07f, h - top);
+      b->cylinder("burner", kBlack, {sx * rx, top, middle + sz * rz}, b->variant().shape == 1 ? 0.09f : 0.07f,
+                  h - top);
     }
   }
   for (int k = 0; k < 4; ++k) {
@@ -137,7 +138,8 @@ void build_washing_machine(PartBuilder* b) {
   const float cy = 0.45f * h;
   const float r = 0.36f * std::min(2.0f * hx, h);
   b->frustum("door_ring", b->trim(), {0.0f, cy, front}, Axis::z, r, r, kDoorT);
-  b->frustum("door_glass", kBlack, {0.0f, cy, front + kDoorT}, Axis::z, 0.75f * r, 0.7f * r, hz - front - kDoorT);
+  b->frustum("door_glass", kBlack, {0.0f, cy, front + kDoorT}, Axis::z, 0.75f * r, 0.7f * r,
+             hz - front - kDoorT);
   door(b, "control_panel", kDarkGrey, front, {-hx + 0.02f, h - 0.12f}, {hx - 0.02f, h - 0.02f});
 }
 

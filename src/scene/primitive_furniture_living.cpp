@@ -70,7 +70,8 @@ void build_piano(PartBuilder* b) {
   b->box("case", b->main(), {-hx, body_bottom, -hz}, {hx, body_top, key_front});
   b->box("keybed", b->main(), {-hx, body_bottom, key_front}, {hx, key_y, hz});
   b->box("keys", kWhite, {-hx + 0.05f, key_y, key_front}, {hx - 0.05f, key_y + 0.02f, hz - 0.05f});
-  b->box("music_stand", b->main(), {-0.3f * hx, body_top, key_front - 0.1f}, {0.3f * hx, h, key_front - 0.08f});
+  b->box("music_stand", b->main(), {-0.3f * hx, body_top, key_front - 0.1f},
+         {0.3f * hx, h, key_front - 0.08f});
   b->cylinder("leg", b->main(), {-hx + 0.08f, 0.0f, key_front - 0.1f}, 0.05f, body_bottom);
   b->cylinder("leg", b->main(), {hx - 0.08f, 0.0f, key_front - 0.1f}, 0.05f, body_bottom);
   b->cylinder("leg", b->main(), {0.0f, 0.0f, -hz + 0.15f}, 0.05f, body_bottom);

@@ -20,7 +20,8 @@ void build_chair(PartBuilder* b) {
     b->cylinder("column", b->trim(), {0.0f, 0.06f, 0.0f}, 0.03f, seat_top - 0.14f);
     b->box("seat", b->main(), {-0.8f * hx, seat_top - 0.08f, -0.8f * hz}, {0.8f * hx, seat_top, 0.8f * hz});
     b->box("back", b->main(), {-0.75f * hx, seat_top + 0.04f, -hz}, {0.75f * hx, h, -hz + 0.07f});
-    b->box("back_support", b->trim(), {-0.04f, seat_top - 0.08f, -hz + 0.02f}, {0.04f, seat_top + 0.1f, -hz + 0.06f});
+    b->box("back_support", b->trim(), {-0.04f, seat_top - 0.08f, -hz + 0.02f},
+           {0.04f, seat_top + 0.1f, -hz + 0.06f});
     return;
   }
   const float t = 0.04f;
@@ -33,7 +34,8 @@ void build_chair(PartBuilder* b) {
   }
   // two posts and three slats
   for (float sx : {-1.0f, 1.0f}) {
-    b->box("back_post", b->main(), {sx > 0 ? hx - t : -hx, seat_top, -hz}, {sx > 0 ? hx : -hx + t, h, -hz + t});
+    b->box("back_post", b->main(), {sx > 0 ? hx - t : -hx, seat_top, -hz},
+           {sx > 0 ? hx : -hx + t, h, -hz + t});
   }
   for (int s = 0; s < 3; ++s) {
     const float y1 = h - s * 0.1f;
@@ -61,7 +63,8 @@ void build_upholstered(PartBuilder* b, int seats) {
   const float cushion_w = 2.0f * inner / seats;
   for (int s = 0; s < seats; ++s) {
     const float x0 = -inner + s * cushion_w;
-    b->box("cushion", b->main(), {x0 + 0.005f, base_top, -hz + back_t}, {x0 + cushion_w - 0.005f, base_top + 0.14f, hz - 0.01f});
+    b->box("cushion", b->main(), {x0 + 0.005f, base_top, -hz + back_t},
+           {x0 + cushion_w - 0.005f, base_top + 0.14f, hz - 0.01f});
   }
   const float arm_top = std::min(h - 0.05f, base_top + 0.3f);
   b->box("arm", b->main(), {-hx, base_top, -hz}, {-inner, arm_top, hz});

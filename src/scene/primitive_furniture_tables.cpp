@@ -20,10 +20,12 @@ void build_table(PartBuilder* b) {
     return;
   }
   b->box("top", b->main(), {-hx, h - kTopT, -hz}, {hx, h, hz});
-  b->corner_legs("leg", b->trim(), hx - 0.04f, hz - 0.04f, shape == 2 ? 0.035f : 0.06f, h - kTopT, shape == 2);
+  b->corner_legs("leg", b->trim(), hx - 0.04f, hz - 0.04f, shape == 2 ? 0.035f : 0.06f, h - kTopT,
+                 shape == 2);
   // an apron under the top of the wooden one
   if (shape == 0) {
-    b->box("apron", b->trim(), {-hx + 0.05f, h - kTopT - 0.08f, -hz + 0.05f}, {hx - 0.05f, h - kTopT, hz - 0.05f});
+    b->box("apron", b->trim(), {-hx + 0.05f, h - kTopT - 0.08f, -hz + 0.05f},
+           {hx - 0.05f, h - kTopT, hz - 0.05f});
   }
 }
 
@@ -57,7 +59,8 @@ void build_desk(PartBuilder* b) {
     const float y0 = 0.02f + k * (h - kTopT - 0.02f) / 3.0f;
     const float y1 = y0 + (h - kTopT - 0.02f) / 3.0f - 0.01f;
     b->box("drawer", b->main(), {hx - pedestal + 0.01f, y0, hz - 0.04f}, {hx - 0.02f, y1, hz - 0.025f});
-    b->box("handle", b->trim(), {hx - 0.26f, y1 - 0.05f, hz - 0.025f}, {hx - 0.15f, y1 - 0.035f, hz - 0.005f});
+    b->box("handle", b->trim(), {hx - 0.26f, y1 - 0.05f, hz - 0.025f},
+           {hx - 0.15f, y1 - 0.035f, hz - 0.005f});
   }
   for (float sz : {-1.0f, 1.0f}) {
     const float z0 = sz > 0 ? hz - 0.1f : -hz + 0.04f;

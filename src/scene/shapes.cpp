@@ -113,7 +113,8 @@ void append_ellipsoid(TriangleMesh* mesh, const Vec3f& center_m, const Vec3f& ra
     const double theta = kPi * i / stacks;
     for (int j = 0; j < slices; ++j) {
       const double phi = 2.0 * kPi * j / slices;
-      const Vec3f unit(static_cast<float>(std::sin(theta) * std::cos(phi)), static_cast<float>(std::cos(theta)),
+      const Vec3f unit(static_cast<float>(std::sin(theta) * std::cos(phi)),
+                       static_cast<float>(std::cos(theta)),
                        static_cast<float>(std::sin(theta) * std::sin(phi)));
       add_vertex(mesh, center_m + unit.cwiseProduct(radii_m));
     }

@@ -58,12 +58,14 @@ TEST_CASE("category rules: invalid rules and files are errors naming the field",
   test::TempDir dir;
   const std::string path = dir.path("rules.json");
   write_text(path, R"({"rules": [{"category": "bed", "name_any": ["bed"], "nmae_none": ["x"]}]})");
-  CHECK_THROWS_WITH(CategoryRules::read_file(path), Catch::Contains("rules.json: rules[0].nmae_none: unknown field"));
+  CHECK_THROWS_WITH(CategoryRules::read_file(path),
+                    Catch::Contains("rules.json: rules[0].nmae_none: unknown field"));
   write_text(path, R"({"rules": [{"category": "bed", "name_any": "bed"}]})");
   CHECK_THROWS_WITH(CategoryRules::read_file(path),
                     Catch::Contains("rules.json: rules[0].name_any: expected an array of strings"));
   write_text(path, R"({"rules": [{"name_any": ["bed"]}]})");
-  CHECK_THROWS_WITH(CategoryRules::read_file(path), Catch::Contains("rules.json: rules[0].category: missing"));
+  CHECK_THROWS_WITH(CategoryRules::read_file(path),
+                    Catch::Contains("rules.json: rules[0].category: missing"));
   write_text(path, R"({"rulez": []})");
   CHECK_THROWS_WITH(CategoryRules::read_file(path), Catch::Contains("rules.json: rulez: unknown field"));
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "stegnav/core/error.hpp"
@@ -71,7 +72,8 @@ const char* const kLibrary =
     "height#3=90\n";
 
 CategoryRules test_rules() {
-  return CategoryRules({{"bed", {"bed"}, {}, {}}, {"chair", {"chair"}, {}, {}}, {"window", {"window"}, {}, {}}});
+  return CategoryRules(
+      {{"bed", {"bed"}, {}, {}}, {"chair", {"chair"}, {}, {}}, {"window", {"window"}, {}, {}}});
 }
 
 TEST_CASE("sh3d catalog: a library laid out as fetch-assets.sh does", "[catalog]") {
@@ -147,7 +149,8 @@ TEST_CASE("sh3d catalog: the real Sweet Home 3D catalogs (when fetched)", "[cata
     WARN("SKIPPED: no Sweet Home 3D assets in " << assets << "/sh3d (run scripts/fetch-assets.sh)");
     return;
   }
-  const CategoryRules rules = CategoryRules::read_file(test::source_dir() + "/configs/catalog_categories.json");
+  const CategoryRules rules =
+      CategoryRules::read_file(test::source_dir() + "/configs/catalog_categories.json");
   const FurnitureCatalog catalog = load_sh3d_catalog(assets, rules);
   std::map<std::string, int> per_source, mapped_per_source;
   for (const CatalogItem& item : catalog.items()) {
@@ -155,10 +158,13 @@ TEST_CASE("sh3d catalog: the real Sweet Home 3D catalogs (when fetched)", "[cata
     if (!item.category.empty()) ++mapped_per_source[item.source];
   }
   std::ostringstream counts;
-  for (const auto& [source, count] : per_source) counts << source << ": " << count << " items, " << mapped_per_source[source] << " mapped\n";
+  for (const auto& [source, count] : per_source)
+    counts << source << ": " << count << " items, " << mapped_per_source[source] << " mapped\n";
   std::ostringstream categories;
-  for (const std::string& category : catalog.categories()) categories << category << " " << catalog.items_of(category).size() << ", ";
-  WARN("sh3d catalog: " << catalog.items().size() << " items\n" << counts.str() << "mapped: " << categories.str());
+  for (const std::string& category : catalog.categories())
+    categories << category << " " << catalog.items_of(category).size() << ", ";
+  WARN("sh3d catalog: " << catalog.items().size() << " items\n"
+                        << counts.str() << "mapped: " << categories.str());
   CHECK(per_source.size() >= 6);
   for (const char* objectnav : {"chair", "sofa", "bed", "toilet", "tv_monitor", "plant"}) {
     INFO(objectnav);
@@ -188,7 +194,8 @@ TEST_CASE("sh3d catalog: measure loading every mapped model", "[.measure]") {
     WARN("SKIPPED: no Sweet Home 3D assets in " << assets << "/sh3d (run scripts/fetch-assets.sh)");
     return;
   }
-  const CategoryRules rules = CategoryRules::read_file(test::source_dir() + "/configs/catalog_categories.json");
+  const CategoryRules rules =
+      CategoryRules::read_file(test::source_dir() + "/configs/catalog_categories.json");
   ModelLoadReport report;
   const FurnitureCatalog loaded = preload_models(load_sh3d_catalog(assets, rules), &report);
   std::ostringstream failed;
@@ -205,6 +212,35 @@ TEST_CASE("sh3d catalog: measure loading every mapped model", "[.measure]") {
   }
   WARN("loaded " << report.loaded << " mapped models in " << report.seconds << " s; " << report.failed.size()
                  << " failed:\n" << failed.str() << "colours:\n" << by_category.str());
+
+  // every model, mapped or not, and a markdown table of mapped items per category and source
+  const FurnitureCatalog all = merge(make_primitive_catalog(), load_sh3d_catalog(assets, rules));
+  int unloadable = 0;
+  std::map<std::string, std::map<std::string, int>> table;
+  std::set<std::string> sources;
+  for (const CatalogItem& item : all.items()) {
+    sources.insert(item.source);
+    try {
+      all.model(item);
+    } catch (const Error& e) {
+      ++unloadable;
+      WARN(e.what());
+    }
+    if (!item.category.empty()) ++table[item.category][item.source];
+  }
+  std::ostringstream markdown;
+  markdown << "| category |";
+  for (const std::string& source : sources) markdown << " " << source << " |";
+  markdown << "\n";
+  for (const auto& [category, counts] : table) {
+    markdown << "| " << category << " |";
+    for (const std::string& source : sources) {
+      auto it = counts.find(source);
+      markdown << " " << (it == counts.end() ? 0 : it->second) << " |";
+    }
+    markdown << "\n";
+  }
+  WARN(all.items().size() << " items, " << unloadable << " models unloadable\n" << markdown.str());
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <thread>
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
@@ -29,7 +31,8 @@ void write_box_obj(const std::string& dir, const std::string& name, const Vec3f&
   for (int k = 0; k < 8; ++k) {
     // 1..8: (x0 y0 z0) (x1 y0 z0) (x1 y1 z0) (x0 y1 z0), then the same at z1
     const bool x1 = k % 4 == 1 || k % 4 == 2, y1 = k % 4 >= 2, z1 = k >= 4;
-    obj << "v " << (x1 ? hi.x() : lo.x()) << " " << (y1 ? hi.y() : lo.y()) << " " << (z1 ? hi.z() : lo.z()) << "\n";
+    obj << "v " << (x1 ? hi.x() : lo.x()) << " " << (y1 ? hi.y() : lo.y()) << " " << (z1 ? hi.z() : lo.z())
+        << "\n";
   }
   obj << "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
   obj << "usemtl paint\n";
@@ -51,7 +54,9 @@ double signed_volume(const TriangleMesh& mesh) {
   double volume = 0.0;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const Vec3f& a = mesh.positions_m[mesh.indices[3 * t]];
-    volume += a.dot(mesh.positions_m[mesh.indices[3 * t + 1]].cross(mesh.positions_m[mesh.indices[3 * t + 2]])) / 6.0;
+    volume +=
+        a.dot(mesh.positions_m[mesh.indices[3 * t + 1]].cross(mesh.positions_m[mesh.indices[3 * t + 2]])) /
+        6.0;
   }
   return volume;
 }
@@ -95,6 +100,20 @@ TEST_CASE("catalog: an OBJ + MTL model is centred, scaled to the catalog size, t
   // cached: the same mesh object every time
   CHECK(&catalog.model(catalog.items()[0]) == &mesh);
   CHECK(&catalog.model(box_item("box", "", Vec3f::Ones())) == &mesh);  // found by id
+}
+
+TEST_CASE("catalog: threads asking for the same model share one load", "[catalog]") {
+  test::TempDir dir;
+  write_box_obj(dir.root(), "box", {0, 0, 0}, {1, 1, 1});
+  const FurnitureCatalog catalog({box_item("box", dir.path("box.obj"), Vec3f::Ones())});
+  std::vector<const TriangleMesh*> seen(8, nullptr);
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < seen.size(); ++t) {
+    threads.emplace_back([&, t] { seen[t] = &catalog.model(catalog.items()[0]); });
+  }
+  for (std::thread& thread : threads) thread.join();
+  for (const TriangleMesh* mesh : seen) CHECK(mesh == seen[0]);
+  CHECK(seen[0]->triangle_count() == 12);
 }
 
 TEST_CASE("catalog: modelRotation turns the model before sizing; a mirror keeps faces outward", "[catalog]") {
@@ -162,7 +181,8 @@ TEST_CASE("catalog: choosing the catalog source by name", "[catalog]") {
   CHECK(parse_catalog_source("both") == CatalogSource::both);
   CHECK(to_string(CatalogSource::both) == "both");
   CHECK_THROWS_WITH(parse_catalog_source("all"), Catch::Contains("catalog source 'all': must be one of"));
-  const FurnitureCatalog primitives = make_catalog(CatalogSource::primitives, "/nonexistent", CategoryRules());
+  const FurnitureCatalog primitives =
+      make_catalog(CatalogSource::primitives, "/nonexistent", CategoryRules());
   CHECK(!primitives.items().empty());
   CHECK_THROWS_WITH(make_catalog(CatalogSource::both, "/nonexistent", CategoryRules()),
                     Catch::Contains("no Sweet Home 3D catalog"));

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cctype>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -12,6 +13,7 @@
 #include "stegnav/sim/geodesic.hpp"
 #include "stegnav/sim/renderer.hpp"
 #include "stegnav/sim/scene_loader.hpp"
+#include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
@@ -158,6 +160,32 @@ TEST_CASE("house generator: a primitive scene loads and renders with consistent 
   CHECK(unknown == 0);  // a closed house: every ray hits an annotated triangle
   CHECK(pixels == h.layout.plan.rooms.size() * 4 * 96 * 96);
   CHECK(seen_objects.size() >= h.layout.objects.size() / 3);
+}
+
+TEST_CASE("house generator: a Sweet Home 3D scene keeps its textures through the files", "[house][sh3d]") {
+  scene::GeneratorConfig config = rooms(3);
+  config.catalog = scene::CatalogSource::sh3d;
+  config.assets_dir = source_dir() + "/assets";
+  config.category_rules = source_dir() + "/configs/catalog_categories.json";
+  if (!std::filesystem::is_directory(config.assets_dir + "/sh3d")) {
+    WARN("skipped: no Sweet Home 3D assets (scripts/fetch-assets.sh)");
+    return;
+  }
+  scene::ModelLoadReport report;
+  const scene::FurnitureCatalog catalog = scene::make_generator_catalog(config, &report);
+  CHECK(report.loaded > 100);
+  const scene::GeneratedHouse h = scene::generate_house(9, config, catalog);
+  CHECK(h.validation.ok());
+  for (const scene::ObjectInfo& o : h.info.objects) CHECK(o.source.rfind("sh3d-", 0) == 0);
+  const TempDir dir;
+  const scene::Hm3dScenePaths paths = scene::write_hm3d_scene(dir.root(), "val", h.name, h.house, h.info);
+  const sim::SceneAssetPtr scene = sim::load_scene(paths.glb);
+  CHECK(scene->mesh.triangle_count() == h.house.mesh.triangle_count());
+  CHECK_FALSE(h.house.mesh.textures.empty());
+  CHECK(scene->mesh.textures.size() == h.house.mesh.textures.size());
+  std::set<std::uint32_t> ids(scene->triangle_instance.begin(), scene->triangle_instance.end());
+  CHECK(ids.count(0) == 0);
+  CHECK(ids.size() == h.house.semantics.objects().size());
 }
 
 }  // namespace stegnav::test

@@ -32,7 +32,8 @@ TEST_CASE("shapes: boxes, frustums and ellipsoids are closed, outward and exactl
   CHECK(signed_volume(box) == Approx(6.0));
 
   TriangleMesh cylinder;
-  append_cylinder(&cylinder, {0, 0, 0}, Axis::y, 1.0f, 2.0f, 64, append_material(&cylinder, "m", Vec3f::Ones()));
+  append_cylinder(&cylinder, {0, 0, 0}, Axis::y, 1.0f, 2.0f, 64,
+                  append_material(&cylinder, "m", Vec3f::Ones()));
   CHECK(cylinder.triangle_count() == 4 * 64);
   CHECK(signed_volume(cylinder) == Approx(kPi * 2.0).epsilon(0.01));
   CHECK(cylinder.bounds().min_m.isApprox(Vec3f(-1, 0, -1), 1e-5f));
@@ -40,13 +41,15 @@ TEST_CASE("shapes: boxes, frustums and ellipsoids are closed, outward and exactl
 
   // along z: the bounds are the disc's in x and y
   TriangleMesh disc;
-  append_frustum(&disc, {0, 1, 0}, Axis::z, 0.5f, 0.25f, 0.1f, 16, append_material(&disc, "m", Vec3f::Ones()));
+  append_frustum(&disc, {0, 1, 0}, Axis::z, 0.5f, 0.25f, 0.1f, 16,
+                 append_material(&disc, "m", Vec3f::Ones()));
   CHECK(signed_volume(disc) > 0.0);
   CHECK(disc.bounds().min_m.isApprox(Vec3f(-0.5f, 0.5f, 0.0f), 1e-5f));
   CHECK(disc.bounds().max_m.isApprox(Vec3f(0.5f, 1.5f, 0.1f), 1e-5f));
 
   TriangleMesh ellipsoid;
-  append_ellipsoid(&ellipsoid, {0, 1, 0}, {1, 0.5f, 2}, 32, 16, append_material(&ellipsoid, "m", Vec3f::Ones()));
+  append_ellipsoid(&ellipsoid, {0, 1, 0}, {1, 0.5f, 2}, 32, 16,
+                   append_material(&ellipsoid, "m", Vec3f::Ones()));
   CHECK(signed_volume(ellipsoid) == Approx(4.0 / 3.0 * kPi * 1.0).epsilon(0.05));
   CHECK(ellipsoid.bounds().min_m.isApprox(Vec3f(-1, 0.5f, -2), 1e-5f));
   CHECK(ellipsoid.bounds().max_m.isApprox(Vec3f(1, 1.5f, 2), 1e-5f));
@@ -105,7 +108,8 @@ TEST_CASE("primitive catalog: named parts and a colour name matching the model",
   CHECK(parts.count("leg") == 1);
 }
 
-TEST_CASE("primitive catalog: the ObjectNav six and at least 12 more categories, 2+ variants each", "[catalog]") {
+TEST_CASE("primitive catalog: the ObjectNav six and at least 12 more categories, 2+ variants each",
+          "[catalog]") {
   const FurnitureCatalog catalog = make_primitive_catalog();
   const std::vector<std::string> categories = catalog.categories();
   for (const char* objectnav : {"chair", "sofa", "bed", "toilet", "tv_monitor", "plant"}) {
@@ -121,7 +125,8 @@ TEST_CASE("primitive catalog: the ObjectNav six and at least 12 more categories,
     for (const CatalogItem* item : items) colors_of[category].insert(item->color_name);
   }
   // most categories offer more than one colour
-  const auto multi = std::count_if(colors_of.begin(), colors_of.end(), [](const auto& c) { return c.second.size() > 1; });
+  const auto multi =
+      std::count_if(colors_of.begin(), colors_of.end(), [](const auto& c) { return c.second.size() > 1; });
   CHECK(multi >= static_cast<long>(categories.size()) * 2 / 3);
   WARN("primitive catalog: " << catalog.items().size() << " items in " << categories.size() << " categories");
 }

@@ -70,7 +70,8 @@ class FurnitureCatalog {
   struct ModelSlot;
   friend FurnitureCatalog merge(const FurnitureCatalog& a, const FurnitureCatalog& b);
   friend FurnitureCatalog preload_models(const FurnitureCatalog& catalog, ModelLoadReport* report);
-  static FurnitureCatalog from_slots(std::vector<CatalogItem> items, std::vector<std::shared_ptr<ModelSlot>> slots);
+  static FurnitureCatalog from_slots(std::vector<CatalogItem> items,
+                                     std::vector<std::shared_ptr<ModelSlot>> slots);
   size_t index_of(const CatalogItem& item) const;
 
   std::vector<CatalogItem> items_;
@@ -111,6 +112,7 @@ CatalogSource parse_catalog_source(std::string_view name);
 std::string_view to_string(CatalogSource source);
 // The chosen catalogs, merged (primitives first); the sh3d ones read with
 // load_sh3d_catalog(assets_dir, rules). Models are not loaded.
-FurnitureCatalog make_catalog(CatalogSource source, const std::string& assets_dir, const CategoryRules& rules);
+FurnitureCatalog make_catalog(CatalogSource source, const std::string& assets_dir,
+                              const CategoryRules& rules);
 
 }  // namespace stegnav::scene

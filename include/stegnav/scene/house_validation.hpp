@@ -73,7 +73,7 @@ struct HouseValidation {
   std::vector<HouseProblem> problems;
   bool ok() const { return problems.empty(); }
 
-  sim::RayCasterPtr caster;                 // the in-memory scene
+  sim::RayCasterPtr caster;                 // the in-memory scene (untextured)
   std::shared_ptr<const sim::NavGrid> grid;  // null when the scene has no navigable floor at all
   // per object (layout order): up to view_points_kept feet positions on the
   // largest island from which it is seen (empty when not seen)

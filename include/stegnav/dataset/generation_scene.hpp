@@ -1,0 +1,83 @@
+#pragma once
+// One scene made ready for episode generation: its mesh, nav grid and
+// scene_info.json loaded, the island the episodes use chosen, and the view
+// points of every object on it measured.
+//
+// The island: the nav grid's islands include tops of tables, beds and, in
+// closed test rooms, roofs. The one chosen is the island from which most
+// objects have a view point (ties: the larger island), so every goal made
+// from this scene is reachable from every start on it.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stegnav/dataset/view_points.hpp"
+#include "stegnav/scene/scene_info.hpp"
+#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/ray_caster.hpp"
+
+namespace stegnav::dataset {
+
+// GOAT-Bench's agent: a cylinder of radius 0.17 m, 1.41 m tall.
+sim::NavGridConfig goat_nav_config();
+
+struct SceneGoalConfig {
+  sim::NavGridConfig nav = goat_nav_config();
+  ViewPointConfig views;
+};
+
+// An object with at least one view point on the chosen island.
+struct SceneGoal {
+  const scene::ObjectInfo* object = nullptr;  // in GenerationScene::info()
+  GoalObjectId id;                            // "<category>_<semantic id>"
+  std::shared_ptr<const ObjectVisibility> visibility;
+  std::vector<ViewPoint> view_points;         // best IoU first
+};
+
+class GenerationScene {
+ public:
+  // `scene_dir` is an HM3D-layout folder <NNNNN-name>/ holding <name>.glb,
+  // <name>.semantic.{glb,txt} and <name>.scene_info.json; `scene_id` is what
+  // the episodes will call it. Throws stegnav::Error naming the file missing
+  // or bad, or the scene when no object has a view point.
+  GenerationScene(const std::string& scene_dir, std::string scene_id, const SceneGoalConfig& config);
+  // goals point into info(): not copied
+  GenerationScene(const GenerationScene&) = delete;
+  GenerationScene& operator=(const GenerationScene&) = delete;
+
+  const std::string& folder_name() const { return folder_name_; }  // "00001-abc"
+  const std::string& name() const { return name_; }                // "abc"
+  const std::string& scene_id() const { return scene_id_; }
+  const scene::SceneInfo& info() const { return info_; }
+  const sim::RayCasterPtr& caster() const { return caster_; }
+  const sim::NavGrid& grid() const { return *grid_; }
+  const std::shared_ptr<const sim::NavGrid>& grid_ptr() const { return grid_; }
+  const SceneGoalConfig& config() const { return config_; }
+
+  int island() const { return island_; }
+  const std::vector<sim::NavNodeId>& island_nodes() const { return island_nodes_; }
+  const std::vector<SceneGoal>& goals() const { return goals_; }  // in id order
+  std::vector<const SceneGoal*> goals_of(const std::string& category) const;
+  std::vector<std::string> goal_categories() const;  // sorted
+  const SceneGoal* goal_of_object(std::uint32_t id) const;
+
+  double load_seconds() const { return load_seconds_; }         // mesh, scene info, nav grid
+  double view_point_seconds() const { return view_seconds_; }   // island choice and IoU rendering
+
+ private:
+  void choose_island(const std::vector<std::vector<ViewCell>>& cells);
+  void measure_goals(std::vector<std::shared_ptr<const ObjectVisibility>> objects,
+                     const std::vector<std::vector<ViewCell>>& cells);
+
+  std::string folder_name_, name_, scene_id_;
+  SceneGoalConfig config_;
+  scene::SceneInfo info_;
+  sim::RayCasterPtr caster_;
+  std::shared_ptr<const sim::NavGrid> grid_;
+  int island_ = -1;
+  std::vector<sim::NavNodeId> island_nodes_;
+  std::vector<SceneGoal> goals_;
+  double load_seconds_ = 0.0, view_seconds_ = 0.0;
+};
+
+}  // namespace stegnav::dataset

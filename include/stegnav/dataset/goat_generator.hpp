@@ -1,0 +1,59 @@
+#pragma once
+// GOAT-Bench episodes for one generated scene (docs/datasets.md):
+//  - an episode has min..max_subtasks subtasks drawn from a small pool of
+//    target categories (min..max_targets), so targets repeat within an
+//    episode as in GOAT-Bench (an object, described, then shown, ...) and
+//    memory across subtasks pays;
+//  - each subtask's modality is drawn with the shares of the real
+//    val_unseen split (object 37%, description 32%, image 31%), nudged
+//    towards them as the file fills and limited to what the category offers
+//    (an instance with a unique description, one with image goals);
+//  - a description or image subtask names the category's featured instance
+//    of the episode (one a category), as GOAT-Bench repeats the same one;
+//  - the start is a random node of the scene's island with a random yaw, at
+//    least min_start_distance_m (geodesic) from the first goal; every goal is
+//    on that island, so reachable;
+//  - with verify_with_oracle, the geodesic oracle (oracle.hpp) must solve
+//    the episode with the agent's discrete actions under the goat-official
+//    protocol; otherwise another start, then other subtasks, are drawn (a
+//    narrow passage can be walkable on the grid yet not with 0.25 m steps
+//    at the headings a start's yaw allows).
+#include <cstdint>
+#include <string>
+
+#include "stegnav/dataset/generation_scene.hpp"
+#include "stegnav/dataset/goat_episode.hpp"
+#include "stegnav/dataset/image_goals.hpp"
+#include "stegnav/dataset/oracle.hpp"
+
+namespace stegnav::dataset {
+
+struct GoatGeneratorConfig {
+  int episodes = 10;                    // episodes a scene, >= 1
+  int min_subtasks = 5, max_subtasks = 10;  // GOAT-Bench's range
+  double object_share = 0.37, description_share = 0.32, image_share = 0.31;  // val_unseen's mix
+  int min_targets = 2, max_targets = 5;  // distinct categories an episode draws from
+  double min_start_distance_m = 1.0;     // geodesic start -> first goal's nearest view point
+  int start_tries = 200;                 // start nodes drawn for one draw of subtasks
+  bool verify_with_oracle = true;        // keep only episodes the oracle solves
+  OracleConfig oracle;                   // its body (GOAT-Bench's steps and turns) and stop distance
+  int oracle_tries = 20;                 // starts tried with the oracle per draw of subtasks
+  int plan_tries = 10;                   // draws of subtasks per episode before giving up
+  std::string scene_dataset_config = "stegnav-generated";  // written as is
+  ImageGoalConfig images;
+  // Throws stegnav::Error naming the bad field.
+  void validate() const;
+};
+
+struct GoatGenerationReport {
+  size_t images = 0;           // image goals rendered
+  double image_seconds = 0.0;  // time spent on them
+  size_t describable = 0;      // goal instances with a unique description
+};
+
+// Draws every random choice from std::mt19937_64(seed). Throws
+// stegnav::Error naming the scene when it offers no target or no start.
+GoatFile generate_goat_file(const GenerationScene& scene, const GoatGeneratorConfig& config, std::uint64_t seed,
+                            const ImageSink& images, GoatGenerationReport* report = nullptr);
+
+}  // namespace stegnav::dataset

@@ -1,0 +1,142 @@
+#include "stegnav/dataset/oracle.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "stegnav/core/error.hpp"
+
+namespace stegnav::dataset {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Suffix lengths: rest[i] = length of path[i..end].
+std::vector<double> suffix_lengths(const std::vector<Vec3f>& path) {
+  std::vector<double> rest(path.size(), 0.0);
+  for (size_t i = path.size() - 1; i-- > 0;) rest[i] = rest[i + 1] + (path[i + 1] - path[i]).norm();
+  return rest;
+}
+
+// Predicted remaining length after stepping to q (node q_node): straight to
+// the path's next waypoint, or to one of the two after it when that segment
+// is walkable (past a corner), then along the rest of the path.
+double remaining_after(const sim::NavGrid& grid, const std::vector<Vec3f>& path, const std::vector<double>& rest,
+                       sim::NavNodeId q_node, const Vec3f& q) {
+  double best = kInfinity;
+  for (size_t i = 1; i < path.size() && i <= 3; ++i) {
+    if (i > 1 && !grid.segment_walkable(q_node, q, path[i])) continue;
+    const Vec3f flat(q.x() - path[i].x(), 0.0f, q.z() - path[i].z());
+    best = std::min(best, flat.norm() + rest[i]);
+  }
+  return best;
+}
+
+// One subtask: walks to the nearest of `goals`, returns its record.
+SubtaskRecord run_subtask(sim::AgentBody* body, const std::vector<Vec3f>& goals, sim::GeodesicPlanner* planner,
+                          const OracleConfig& config) {
+  SubtaskRecord record;
+  size_t nearest = 0;
+  const std::optional<double> d0 = planner->distance_to_nearest(body->state().position_m, goals, &nearest);
+  STEGNAV_CHECK(d0.has_value(), "oracle: the subtask's goal is unreachable");
+  record.d0_m = std::max(*d0, 1e-6);
+  const double walked_before = body->path_length_m();
+  GeodesicFollower follower(planner, config.stop_distance_m);
+  while (record.steps < config.max_steps) {
+    const Action action = follower.next_action(*body, goals[nearest]);
+    ++record.steps;
+    if (action == Action::subtask_stop) {
+      record.called_stop = true;
+      break;
+    }
+    body->apply(action);
+  }
+  record.path_length_m = body->path_length_m() - walked_before;
+  record.stop_distance_m = planner->distance_to_nearest(body->state().position_m, goals).value_or(kInfinity);
+  return record;
+}
+
+sim::AgentBody start_body(const sim::NavGrid& grid, const OracleConfig& config, const AgentPose& start) {
+  sim::AgentState state;
+  state.position_m = start.position_m;
+  state.yaw_deg = yaw_deg_from_quat(quat_from_xyzw(start.rotation_xyzw));
+  return sim::AgentBody(grid, config.body, state);
+}
+
+}  // namespace
+
+GeodesicFollower::GeodesicFollower(sim::GeodesicPlanner* planner, double stop_distance_m)
+    : planner_(*planner), stop_distance_m_(stop_distance_m) {}
+
+Action GeodesicFollower::next_action(const sim::AgentBody& body, const Vec3f& target_m) {
+  const Vec3f& p = body.state().position_m;
+  const std::vector<Vec3f> path = planner_.shortest_path(p, target_m);
+  if (path.size() < 2) return Action::subtask_stop;
+  const double now = sim::polyline_length_m(path);
+  if (now <= stop_distance_m_) return Action::subtask_stop;
+  // the best heading among those reachable by turning
+  const sim::AgentBodyConfig& c = body.config();
+  const int headings = std::max(1, static_cast<int>(std::lround(360.0 / c.turn_deg)));
+  const std::vector<double> rest = suffix_lengths(path);
+  const sim::NavGrid& grid = planner_.grid();
+  // first by the quick prediction, then (past corners it misjudges) by the
+  // planner's distance from each step's end
+  int best_turns = 0;
+  double best = now;
+  for (int pass = 0; pass < 2 && best >= now - 1e-3; ++pass) {
+    for (int k = 0; k < headings; ++k) {
+      const int turns = k <= headings / 2 ? k : k - headings;  // > 0 left, < 0 right
+      const double yaw = body.state().yaw_deg + turns * c.turn_deg;
+      const Vec3f q = p + static_cast<float>(c.forward_step_m) * heading_from_yaw_deg(yaw);
+      const sim::NavNodeId q_node = grid.walk_segment(body.node(), p, q);
+      if (q_node == sim::kNoNavNode) continue;
+      const Vec3f q_floor(q.x(), grid.floor_height_m(q_node), q.z());
+      const double after = pass == 0 ? remaining_after(grid, path, rest, q_node, q)
+                                     : planner_.distance(q_floor, target_m).value_or(kInfinity);
+      if (after < best - 1e-3) {
+        best = after;
+        best_turns = turns;
+      }
+    }
+  }
+  if (best >= now - 1e-3) return Action::subtask_stop;  // no step gets closer
+  if (best_turns == 0) return Action::move_forward;
+  return best_turns > 0 ? Action::turn_left : Action::turn_right;
+}
+
+bool all_succeed(const std::vector<SubtaskRecord>& records, const SuccessProtocol& protocol) {
+  for (const SubtaskRecord& record : records) {
+    if (!score_subtask(record, protocol).success) return false;
+  }
+  return true;
+}
+
+std::vector<SubtaskRecord> run_oracle(const GoatFile& file, const GoatEpisode& episode, const sim::NavGrid& grid,
+                                      const OracleConfig& config) {
+  sim::GeodesicPlanner planner(grid);
+  sim::AgentBody body = start_body(grid, config, episode.start);
+  std::vector<SubtaskRecord> records;
+  for (size_t t = 0; t < episode.tasks.size(); ++t) {
+    SubtaskRecord record =
+        run_subtask(&body, view_point_positions(accepted_instances(file, episode, t)), &planner, config);
+    record.episode_id = episode.episode_id;
+    record.subtask_index = static_cast<int>(t);
+    record.modality = episode.tasks[t].modality;
+    records.push_back(record);
+  }
+  return records;
+}
+
+std::vector<SubtaskRecord> run_oracle(const ObjectNavFile& file, const ObjectNavEpisode& episode,
+                                      const sim::NavGrid& grid, const OracleConfig& config) {
+  sim::GeodesicPlanner planner(grid);
+  sim::AgentBody body = start_body(grid, config, episode.start);
+  std::vector<Vec3f> goals;
+  for (const ObjectNavGoal& goal : episode_goals(file, episode)) {
+    for (const ViewPoint& view : goal.view_points) goals.push_back(view.agent_state.position_m);
+  }
+  SubtaskRecord record = run_subtask(&body, goals, &planner, config);
+  record.episode_id = episode.episode_id;
+  return {record};
+}
+
+}  // namespace stegnav::dataset

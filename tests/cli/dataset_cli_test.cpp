@@ -1,0 +1,90 @@
+// `stegnav dataset stats` and `stegnav gen-episodes` as a user runs them.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "stegnav/scene/hm3d_writer.hpp"
+#include "stegnav/scene/house_generator.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace stegnav::test {
+namespace {
+
+CommandResult stegnav(const std::string& arguments) { return run_command(shell_quote(stegnav_binary()) + " " + arguments); }
+
+nlohmann::json stats_json(const std::string& path) {
+  const CommandResult result = stegnav("dataset stats " + shell_quote(path) + " --json");
+  INFO(result.stderr_text);
+  REQUIRE(result.exit_code == 0);
+  return nlohmann::json::parse(result.stdout_text);
+}
+
+}  // namespace
+
+TEST_CASE("dataset cli: stats --json on the real val_unseen files", "[cli]") {
+  const std::string split = source_dir() + "/../shared/reference/goat_bench/val_unseen";
+  if (!std::filesystem::is_directory(split + "/content")) {
+    WARN("GOAT-Bench reference files absent (" << split << "/content): test skipped");
+    return;
+  }
+  const nlohmann::json stats = stats_json(split);
+  CHECK(stats.at("scenes") == 2);
+  CHECK(stats.at("episodes") == 20);
+  CHECK(stats.at("subtasks") == 149);
+  CHECK(stats.at("per_modality").at("object") == 51);
+  CHECK(stats.at("per_modality").at("description") == 55);
+  CHECK(stats.at("per_modality").at("image") == 43);
+  CHECK(stats.at("subtasks_per_episode").at("min") == 5);
+  CHECK(stats.at("subtasks_per_episode").at("max") == 10);
+  // one file alone
+  const nlohmann::json one = stats_json(split + "/content/TEEsavR23oF.json.gz");
+  CHECK(one.at("episodes") == 10);
+  CHECK(one.at("subtasks") == 73);
+}
+
+TEST_CASE("dataset cli: a bad path is one clear error", "[cli]") {
+  const TempDir dir;
+  const CommandResult result = stegnav("dataset stats " + shell_quote(dir.root()));
+  CHECK(result.exit_code == 1);
+  CHECK_THAT(result.stderr_text, Catch::Contains("not a split folder (no content/ inside"));
+  CHECK(stegnav("dataset frobnicate x").exit_code == 1);
+}
+
+TEST_CASE("dataset cli: gen-episodes on a tiny generated house, then stats", "[cli]") {
+  const TempDir dir;
+  scene::GeneratorConfig config;
+  config.plan.min_rooms = 3;
+  config.plan.max_rooms = 3;
+  config.plan.max_area_m2 = 60;
+  const scene::GeneratedHouse house = scene::generate_house(5, config, scene::make_generator_catalog(config));
+  scene::write_hm3d_scene(dir.root(), "val", house.name, house.house, house.info);
+  const std::string name = house.name.substr(house.name.find('-') + 1);
+
+  for (const char* kind : {"goat", "objectnav"}) {
+    const std::string out = dir.path(std::string("episodes-") + kind);
+    const CommandResult result = stegnav("gen-episodes --scenes " + shell_quote(dir.path("scenes/val")) + " --out " +
+                                         shell_quote(out) + " --kind " + kind + " --episodes-per-scene 3 --seed 9");
+    INFO(result.stderr_text);
+    REQUIRE(result.exit_code == 0);
+    CHECK(std::filesystem::is_regular_file(out + "/content/" + name + ".json.gz"));
+    CHECK(std::filesystem::is_regular_file(out + "/generation.json"));
+    const nlohmann::json stats = stats_json(out);
+    CHECK(stats.at("format") == kind);
+    CHECK(stats.at("scenes") == 1);
+    CHECK(stats.at("episodes") == 3);
+    if (std::string(kind) == "goat") {
+      CHECK(stats.at("subtasks").get<int>() >= 15);
+      CHECK(stats.at("subtasks_per_episode").at("max").get<int>() <= 10);
+    }
+  }
+  const CommandResult bad = stegnav("gen-episodes --scenes " + shell_quote(dir.root()) + " --out " +
+                                    shell_quote(dir.path("x")) + " --kind goat --episodes-per-scene 3 --seed 1");
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.stderr_text, Catch::Contains("no scene folders"));
+  CHECK(stegnav("gen-episodes --scenes x --out y --kind pointnav --episodes-per-scene 3 --seed 1").exit_code == 1);
+}
+
+}  // namespace stegnav::test
