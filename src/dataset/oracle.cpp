@@ -67,40 +67,67 @@ sim::AgentBody start_body(const sim::NavGrid& grid, const OracleConfig& config, 
 GeodesicFollower::GeodesicFollower(sim::GeodesicPlanner* planner, double stop_distance_m)
     : planner_(*planner), stop_distance_m_(stop_distance_m) {}
 
-Action GeodesicFollower::next_action(const sim::AgentBody& body, const Vec3f& target_m) {
+const std::vector<Vec3f>& GeodesicFollower::path_from(const sim::AgentBody& body, const Vec3f& target_m) {
   const Vec3f& p = body.state().position_m;
-  const std::vector<Vec3f> path = planner_.shortest_path(p, target_m);
-  if (path.size() < 2) return Action::subtask_stop;
-  const double now = sim::polyline_length_m(path);
-  if (now <= stop_distance_m_) return Action::subtask_stop;
-  // the best heading among those reachable by turning
-  const sim::AgentBodyConfig& c = body.config();
-  const int headings = std::max(1, static_cast<int>(std::lround(360.0 / c.turn_deg)));
-  const std::vector<double> rest = suffix_lengths(path);
-  const sim::NavGrid& grid = planner_.grid();
-  // first by the quick prediction, then (past corners it misjudges) by the
-  // planner's distance from each step's end
-  int best_turns = 0;
-  double best = now;
-  for (int pass = 0; pass < 2 && best >= now - 1e-3; ++pass) {
-    for (int k = 0; k < headings; ++k) {
-      const int turns = k <= headings / 2 ? k : k - headings;  // > 0 left, < 0 right
-      const double yaw = body.state().yaw_deg + turns * c.turn_deg;
-      const Vec3f q = p + static_cast<float>(c.forward_step_m) * heading_from_yaw_deg(yaw);
-      const sim::NavNodeId q_node = grid.walk_segment(body.node(), p, q);
-      if (q_node == sim::kNoNavNode) continue;
-      const Vec3f q_floor(q.x(), grid.floor_height_m(q_node), q.z());
-      const double after = pass == 0 ? remaining_after(grid, path, rest, q_node, q)
-                                     : planner_.distance(q_floor, target_m).value_or(kInfinity);
-      if (after < best - 1e-3) {
-        best = after;
-        best_turns = turns;
-      }
+  if (!path_.empty() && target_m == path_target_) {
+    if (p == path_start_) return path_;
+    // keep the plan while its next waypoint stays in straight reach,
+    // skipping those the agent can already cut to
+    const sim::NavGrid& grid = planner_.grid();
+    while (path_.size() > 2 && grid.segment_walkable(body.node(), p, path_[2])) path_.erase(path_.begin() + 1);
+    if (grid.segment_walkable(body.node(), p, path_[1])) {
+      path_[0] = p;
+      path_start_ = p;
+      rest_ = suffix_lengths(path_);
+      return path_;
     }
   }
-  if (best >= now - 1e-3) return Action::subtask_stop;  // no step gets closer
-  if (best_turns == 0) return Action::move_forward;
-  return best_turns > 0 ? Action::turn_left : Action::turn_right;
+  path_ = planner_.shortest_path(p, target_m);
+  rest_ = path_.empty() ? std::vector<double>{} : suffix_lengths(path_);
+  path_start_ = p;
+  path_target_ = target_m;
+  return path_;
+}
+
+std::optional<int> GeodesicFollower::best_turns(const sim::AgentBody& body, bool by_field) {
+  const sim::NavGrid& grid = planner_.grid();
+  const sim::AgentBodyConfig& c = body.config();
+  const Vec3f& p = body.state().position_m;
+  const int headings = std::max(1, static_cast<int>(std::lround(360.0 / c.turn_deg)));
+  const double now = by_field ? field_[body.node()] : rest_.front();
+  std::optional<int> best;
+  double best_score = now - 1e-3;  // a step must get closer
+  for (int k = 0; k < headings; ++k) {
+    const int turns = k <= headings / 2 ? k : k - headings;  // > 0 left, < 0 right
+    const Vec3f q = p + static_cast<float>(c.forward_step_m) * heading_from_yaw_deg(body.state().yaw_deg + turns * c.turn_deg);
+    const sim::NavNodeId q_node = grid.walk_segment(body.node(), p, q);
+    if (q_node == sim::kNoNavNode) continue;
+    const double score = by_field ? field_[q_node] : remaining_after(grid, path_, rest_, q_node, q);
+    if (score < best_score) {
+      best_score = score;
+      best = turns;
+    }
+  }
+  return best;
+}
+
+Action GeodesicFollower::next_action(const sim::AgentBody& body, const Vec3f& target_m) {
+  const std::vector<Vec3f>& path = path_from(body, target_m);
+  if (path.size() < 2 || rest_.front() <= stop_distance_m_) return Action::subtask_stop;
+  // by the quick prediction along the path; past corners it misjudges, by
+  // the grid distance to the target (not within a step of it, where the two
+  // measures could send it to and fro)
+  std::optional<int> turns = best_turns(body, false);
+  if (!turns && rest_.front() > body.config().forward_step_m) {
+    if (field_.empty() || target_m != field_target_) {
+      field_ = planner_.distance_field(target_m);
+      field_target_ = target_m;
+    }
+    turns = best_turns(body, true);
+  }
+  if (!turns) return Action::subtask_stop;  // no step gets closer
+  if (*turns == 0) return Action::move_forward;
+  return *turns > 0 ? Action::turn_left : Action::turn_right;
 }
 
 bool all_succeed(const std::vector<SubtaskRecord>& records, const SuccessProtocol& protocol) {

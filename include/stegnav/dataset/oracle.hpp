@@ -4,15 +4,19 @@
 // and that the metrics reward it (SR 1, SPL near 1). It sees the ground
 // truth (view points, the nav grid): a reference, not an agent.
 //
-// Each step it plans the smoothed shortest path from where it stands to its
-// target view point (the nearest one when the subtask starts), scores every
+// It follows the smoothed shortest path to its target view point (the
+// nearest one when the subtask starts), planned again when the path's next
+// waypoint leaves straight reach. Each step it scores every
 // heading reachable by turning (multiples of turn_deg from the current one)
 // by the predicted remaining length after one forward step along it (steps
 // that would collide are skipped), turns towards the best, or moves forward
-// when already facing it. It calls subtask_stop within stop_distance_m of
+// when already facing it. Where that finds no step that gets closer (past
+// corners the prediction misjudges), the grid distance field of the target
+// decides. It calls subtask_stop within stop_distance_m of
 // the target, or when no step gets closer: within half a step of it, or
 // stuck before a passage too narrow for any of its headings (the episode
 // generators drop such episodes).
+#include <optional>
 #include <vector>
 
 #include "stegnav/core/action.hpp"
@@ -32,8 +36,20 @@ class GeodesicFollower {
   Action next_action(const sim::AgentBody& body, const Vec3f& target_m);
 
  private:
+  // The path from where the body stands: the last plan while its next
+  // waypoint stays in straight reach, else planned again.
+  const std::vector<Vec3f>& path_from(const sim::AgentBody& body, const Vec3f& target_m);
+  // Turns (> 0 left, < 0 right) to the heading whose forward step scores
+  // best, when that beats standing still; by the path, or by the grid field.
+  std::optional<int> best_turns(const sim::AgentBody& body, bool by_field);
+
   sim::GeodesicPlanner& planner_;
   double stop_distance_m_;
+  Vec3f path_start_ = Vec3f::Zero(), path_target_ = Vec3f::Zero();
+  std::vector<Vec3f> path_;
+  std::vector<double> rest_;  // rest_[i]: length of path_ from waypoint i on
+  Vec3f field_target_ = Vec3f::Zero();
+  std::vector<float> field_;  // grid distance of every node to field_target_
 };
 
 struct OracleConfig {
