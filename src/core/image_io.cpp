@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 namespace stegnav {
 namespace {
@@ -50,6 +51,9 @@ cv::Mat bgr_mat_from_rgb(const RgbImage& image) {
 }
 
 cv::Mat read_mat(const std::string& path, int flags) {
+  // checked first: OpenCV would print its own warning for a missing file
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(cat(path, ": cannot read image (missing file)"));
   cv::Mat mat = cv::imread(path, flags);
   if (mat.empty()) throw Error(cat(path, ": cannot read image (missing or not an image)"));
   return mat;

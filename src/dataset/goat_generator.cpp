@@ -193,19 +193,26 @@ void check_reachable(const GenerationScene& scene, const GoatFile& file, const G
 }
 
 // Whether the oracle solves the episode alone in a file with its goals.
+// (its records are appended to report->oracle_records when it does).
 bool oracle_solves(const GenerationScene& scene, const GoatEpisode& episode, const GoatGeneratorConfig& config,
-                   GoatTargets* targets, std::mt19937_64* rng) {
+                   GoatTargets* targets, std::mt19937_64* rng, GoatGenerationReport* report) {
   GoatFile file;
   file.episodes = {episode};
   file.goals = used_goals(scene, file.episodes, targets, rng);
   const std::vector<SubtaskRecord> records = run_oracle(file, episode, scene.grid(), config.oracle);
-  return all_succeed(records, success_protocol("goat-official"));
+  if (!all_succeed(records, success_protocol("goat-official"))) {
+    ++report->rejected;
+    return false;
+  }
+  report->oracle_records.insert(report->oracle_records.end(), records.begin(), records.end());
+  return true;
 }
 
 // Subtasks and a start, drawn again until the oracle solves them (when asked to).
 std::optional<GoatEpisode> draw_episode(GoatEpisode episode, const GenerationScene& scene,
                                         const GoatGeneratorConfig& config, EpisodePlanner* planner,
-                                        GoatTargets* targets, sim::GeodesicPlanner* geodesic, std::mt19937_64* rng) {
+                                        GoatTargets* targets, sim::GeodesicPlanner* geodesic, std::mt19937_64* rng,
+                                        GoatGenerationReport* report) {
   for (int plan = 0; plan < config.plan_tries; ++plan) {
     episode.tasks = planner->plan();
     const std::vector<Vec3f> first_goal = first_goal_points(*targets, episode.tasks.front());
@@ -214,7 +221,7 @@ std::optional<GoatEpisode> draw_episode(GoatEpisode episode, const GenerationSce
       const std::optional<AgentPose> start = draw_start(scene, first_goal, config, geodesic, rng);
       if (!start) break;
       episode.start = *start;
-      if (!config.verify_with_oracle || oracle_solves(scene, episode, config, targets, rng)) {
+      if (!config.verify_with_oracle || oracle_solves(scene, episode, config, targets, rng, report)) {
         planner->commit();
         return episode;
       }
@@ -249,13 +256,14 @@ GoatFile generate_goat_file(const GenerationScene& scene, const GoatGeneratorCon
   if (targets.categories().empty()) throw Error(cat(scene.scene_id(), ": no goal to make episodes of"));
   EpisodePlanner planner(&targets, config, &rng);
   sim::GeodesicPlanner geodesic(scene.grid());
+  GoatGenerationReport made;
   GoatFile file;
   for (int e = 0; e < config.episodes; ++e) {
     GoatEpisode episode;
     episode.episode_id = EpisodeId(std::to_string(e));
     episode.scene_id = scene.scene_id();
     episode.scene_dataset_config = config.scene_dataset_config;
-    std::optional<GoatEpisode> drawn = draw_episode(episode, scene, config, &planner, &targets, &geodesic, &rng);
+    std::optional<GoatEpisode> drawn = draw_episode(episode, scene, config, &planner, &targets, &geodesic, &rng, &made);
     if (!drawn) {
       throw Error(cat(scene.scene_id(), ": episode ", e, ": no start found ", config.min_start_distance_m,
                       " m or more from the first goal", config.verify_with_oracle ? " that the oracle solves" : "",
@@ -266,7 +274,10 @@ GoatFile generate_goat_file(const GenerationScene& scene, const GoatGeneratorCon
   file.goals = used_goals(scene, file.episodes, &targets, &rng);
   validate_goat_file(file);
   for (const GoatEpisode& episode : file.episodes) check_reachable(scene, file, episode);
-  if (report != nullptr) *report = {targets.images_rendered(), targets.image_seconds(), targets.describable()};
+  made.images = targets.images_rendered();
+  made.image_seconds = targets.image_seconds();
+  made.describable = targets.describable();
+  if (report != nullptr) *report = std::move(made);
   return file;
 }
 

@@ -73,12 +73,12 @@ MetricsSummary summarise(const std::vector<SubtaskRecord>& records, const Succes
   summary.protocol = protocol;
   Sums all;
   std::map<Modality, Sums> modality;
-  std::map<EpisodeId, Sums> episode;
+  std::map<std::pair<std::string, EpisodeId>, Sums> episode;
   for (const SubtaskRecord& record : records) {
     const SubtaskScore score = score_subtask(record, protocol);
     all.add(score.success, score.spl);
     modality[record.modality].add(score.success, score.spl);
-    episode[record.episode_id].add(score.success, score.spl);
+    episode[{record.scene_id, record.episode_id}].add(score.success, score.spl);
   }
   summary.subtask_mean = all.mean();
   for (const auto& [m, sums] : modality) summary.per_modality[m] = sums.mean();

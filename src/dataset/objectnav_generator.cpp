@@ -40,16 +40,23 @@ std::vector<ObjectNavGoal> category_goals(const GenerationScene& scene, const st
 
 // Whether the oracle reaches the episode's goal.
 bool oracle_solves(const GenerationScene& scene, const std::string& key, const std::vector<ObjectNavGoal>& goals,
-                   const ObjectNavEpisode& episode, const ObjectNavGeneratorConfig& config) {
+                   const ObjectNavEpisode& episode, const ObjectNavGeneratorConfig& config,
+                   ObjectNavGenerationReport* report) {
   ObjectNavFile file;
   file.goals_by_category[key] = goals;
-  return all_succeed(run_oracle(file, episode, scene.grid(), config.oracle), success_protocol("goat-official"));
+  const std::vector<SubtaskRecord> records = run_oracle(file, episode, scene.grid(), config.oracle);
+  if (!all_succeed(records, success_protocol("goat-official"))) {
+    ++report->rejected;
+    return false;
+  }
+  report->oracle_records.insert(report->oracle_records.end(), records.begin(), records.end());
+  return true;
 }
 
 // Draws a start; fills the episode's pose and distances, false when none qualifies.
 bool draw_start(const GenerationScene& scene, const std::string& key, const std::vector<ObjectNavGoal>& goals,
                 const ObjectNavGeneratorConfig& config, sim::GeodesicPlanner* planner, std::mt19937_64* rng,
-                ObjectNavEpisode* episode) {
+                ObjectNavEpisode* episode, ObjectNavGenerationReport* report) {
   std::vector<Vec3f> points;
   std::vector<size_t> owner;
   for (size_t g = 0; g < goals.size(); ++g) {
@@ -70,7 +77,7 @@ bool draw_start(const GenerationScene& scene, const std::string& key, const std:
     episode->geodesic_distance_m = *d;
     episode->euclidean_distance_m = (points[nearest] - p).norm();
     episode->closest_goal_object_id = goals[owner[nearest]].object_id;
-    if (!config.verify_with_oracle || oracle_solves(scene, key, goals, *episode, config)) return true;
+    if (!config.verify_with_oracle || oracle_solves(scene, key, goals, *episode, config, report)) return true;
   }
   return false;
 }
@@ -78,7 +85,9 @@ bool draw_start(const GenerationScene& scene, const std::string& key, const std:
 }  // namespace
 
 ObjectNavFile generate_objectnav_file(const GenerationScene& scene, const ObjectNavGeneratorConfig& config,
-                                      std::uint64_t seed, std::map<std::string, size_t>* category_counts) {
+                                      std::uint64_t seed, std::map<std::string, size_t>* category_counts,
+                                      ObjectNavGenerationReport* report) {
+  ObjectNavGenerationReport made;
   if (config.episodes < 1) throw Error(cat("objectnav.episodes = ", config.episodes, ": must be >= 1"));
   const std::vector<std::string> present = present_categories(scene);
   if (present.empty()) {
@@ -95,13 +104,14 @@ ObjectNavFile generate_objectnav_file(const GenerationScene& scene, const Object
     episode.object_category = least_used(present, *category_counts);
     const std::string key = goal_key(scene.scene_id(), episode.object_category);
     if (!file.goals_by_category.count(key)) file.goals_by_category[key] = category_goals(scene, episode.object_category);
-    if (!draw_start(scene, key, file.goals_by_category[key], config, &planner, &rng, &episode)) {
+    if (!draw_start(scene, key, file.goals_by_category[key], config, &planner, &rng, &episode, &made)) {
       throw Error(cat(scene.scene_id(), ": episode ", e, ": no start within [", config.min_geodesic_m, ", ",
                       config.max_geodesic_m, "] m of a ", episode.object_category));
     }
     ++(*category_counts)[episode.object_category];
     file.episodes.push_back(std::move(episode));
   }
+  if (report != nullptr) *report = std::move(made);
   return file;
 }
 

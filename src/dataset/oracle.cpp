@@ -145,6 +145,7 @@ std::vector<SubtaskRecord> run_oracle(const GoatFile& file, const GoatEpisode& e
   for (size_t t = 0; t < episode.tasks.size(); ++t) {
     SubtaskRecord record =
         run_subtask(&body, view_point_positions(accepted_instances(file, episode, t)), &planner, config);
+    record.scene_id = episode.scene_id;
     record.episode_id = episode.episode_id;
     record.subtask_index = static_cast<int>(t);
     record.modality = episode.tasks[t].modality;
@@ -162,6 +163,7 @@ std::vector<SubtaskRecord> run_oracle(const ObjectNavFile& file, const ObjectNav
     for (const ViewPoint& view : goal.view_points) goals.push_back(view.agent_state.position_m);
   }
   SubtaskRecord record = run_subtask(&body, goals, &planner, config);
+  record.scene_id = episode.scene_id;
   record.episode_id = episode.episode_id;
   return {record};
 }

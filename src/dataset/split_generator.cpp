@@ -36,7 +36,8 @@ std::string folder_scene_name(const std::string& folder) {
 
 SceneGenerationRecord generate_scene(const std::string& folder, const std::string& scenes_dir,
                                      const std::string& out_dir, const SplitGeneratorConfig& config,
-                                     std::map<std::string, size_t>* objectnav_counts) {
+                                     std::map<std::string, size_t>* objectnav_counts,
+                                     std::vector<SubtaskRecord>* oracle_records) {
   const auto start = std::chrono::steady_clock::now();
   const std::string folder_name = fs::path(folder).filename().string();
   const std::string name = folder_scene_name(folder_name);
@@ -63,11 +64,16 @@ SceneGenerationRecord generate_scene(const std::string& folder, const std::strin
     for (const GoatEpisode& episode : file.episodes) record.subtasks += episode.tasks.size();
     record.images = report.images;
     record.image_seconds = report.image_seconds;
+    record.rejected = report.rejected;
+    oracle_records->insert(oracle_records->end(), report.oracle_records.begin(), report.oracle_records.end());
   } else {
     ObjectNavGeneratorConfig objectnav = config.objectnav;
     objectnav.episodes = config.episodes_per_scene;
-    const ObjectNavFile file = generate_objectnav_file(scene, objectnav, seed, objectnav_counts);
+    ObjectNavGenerationReport report;
+    const ObjectNavFile file = generate_objectnav_file(scene, objectnav, seed, objectnav_counts, &report);
     write_objectnav_file(record.file, file);
+    record.rejected = report.rejected;
+    oracle_records->insert(oracle_records->end(), report.oracle_records.begin(), report.oracle_records.end());
     record.episodes = record.subtasks = file.episodes.size();
   }
   record.seconds = seconds_since(start);
@@ -118,7 +124,8 @@ SplitGenerationReport generate_split(const std::string& scenes_dir, const std::s
   SplitGenerationReport report;
   std::map<std::string, size_t> objectnav_counts;
   for (const std::string& folder : folders) {
-    report.scenes.push_back(generate_scene(folder, scenes_dir, out_dir, config, &objectnav_counts));
+    report.scenes.push_back(generate_scene(folder, scenes_dir, out_dir, config, &objectnav_counts,
+                                            &report.oracle_records));
     if (progress) progress(report.scenes.back(), report.scenes.size(), folders.size());
   }
   report.seconds = seconds_since(start);
@@ -135,8 +142,13 @@ nlohmann::json to_json(const SplitGenerationReport& report, const SplitGenerator
     images += r.images;
     scenes.push_back({{"scene", r.scene}, {"file", r.file}, {"episodes", r.episodes}, {"subtasks", r.subtasks},
                       {"goals", r.goals}, {"view_points", r.view_points}, {"images", r.images},
+                      {"rejected_by_oracle", r.rejected},
                       {"load_seconds", r.load_seconds}, {"view_point_seconds", r.view_point_seconds},
                       {"image_seconds", r.image_seconds}, {"seconds", r.seconds}});
+  }
+  nlohmann::json oracle = nlohmann::json::object();
+  for (const std::string& name : success_protocol_names()) {
+    oracle[name] = to_json(summarise(report.oracle_records, success_protocol(name)));
   }
   return {{"stegnav_version", version_string()},
           {"kind", to_string(config.kind)},
@@ -150,6 +162,7 @@ nlohmann::json to_json(const SplitGenerationReport& report, const SplitGenerator
           {"seconds", report.seconds},
           {"seconds_per_scene", report.scenes.empty() ? 0.0 : report.seconds / report.scenes.size()},
           {"seconds_per_episode", episodes == 0 ? 0.0 : report.seconds / episodes},
+          {"oracle", oracle},
           {"per_scene", scenes}};
 }
 

@@ -146,7 +146,8 @@ HouseValidation validate_house(const std::string& name, const HouseLayout& layou
   const auto start = std::chrono::steady_clock::now();
   HouseValidation out;
   out.caster = std::make_shared<const sim::RayCaster>(
-      sim::make_scene_asset(name, geometry_only(house.mesh), house.triangle_instance, house.semantics));
+      sim::make_scene_asset(name, geometry_only(house.mesh), house.triangle_instance, house.semantics),
+      sim::BvhQuality::medium);
   check_intersections(layout, house, mesh_config, config, &out.problems);
   try {
     out.grid = std::make_shared<const sim::NavGrid>(sim::NavGrid::build(*out.caster, config.nav));

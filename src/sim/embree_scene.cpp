@@ -25,14 +25,14 @@ void set_ftz_daz() {
   _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
 }
 
-EmbreeScene::EmbreeScene(const TriangleMesh& mesh, const std::string& what) {
+EmbreeScene::EmbreeScene(const TriangleMesh& mesh, const std::string& what, RTCBuildQuality quality) {
   if (mesh.triangle_count() == 0) throw Error(cat(what, ": mesh has no triangles"));
   device_ = rtcNewDevice("verbose=0");
   if (device_ == nullptr) throw Error("cannot create an Embree device");
   rtcSetDeviceErrorFunction(device_, on_device_error, nullptr);
 
   scene_ = rtcNewScene(device_);
-  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneBuildQuality(scene_, quality);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_NONE);
 
   RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);

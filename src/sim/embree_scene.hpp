@@ -12,7 +12,8 @@ namespace stegnav::sim {
 class EmbreeScene {
  public:
   // `what` names the mesh in errors.
-  EmbreeScene(const TriangleMesh& mesh, const std::string& what);
+  EmbreeScene(const TriangleMesh& mesh, const std::string& what,
+              RTCBuildQuality quality = RTC_BUILD_QUALITY_HIGH);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;

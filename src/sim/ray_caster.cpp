@@ -25,8 +25,11 @@ void fill_ray(RTCRay* ray, const Vec3f& origin, const Vec3f& direction, float t_
 
 }  // namespace
 
-RayCaster::RayCaster(SceneAssetPtr scene)
-    : scene_(std::move(scene)), embree_(std::make_unique<EmbreeScene>(scene_->mesh, scene_->mesh_path)),
+RayCaster::RayCaster(SceneAssetPtr scene, BvhQuality quality)
+    : scene_(std::move(scene)),
+      embree_(std::make_unique<EmbreeScene>(scene_->mesh, scene_->mesh_path,
+                                            quality == BvhQuality::high ? RTC_BUILD_QUALITY_HIGH
+                                                                        : RTC_BUILD_QUALITY_MEDIUM)),
       shading_(std::make_unique<ShadingTable>(*scene_)) {}
 
 RayCaster::~RayCaster() = default;

@@ -20,6 +20,7 @@
 //    at the headings a start's yaw allows).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "stegnav/dataset/generation_scene.hpp"
 #include "stegnav/dataset/goat_episode.hpp"
@@ -49,6 +50,8 @@ struct GoatGenerationReport {
   size_t images = 0;           // image goals rendered
   double image_seconds = 0.0;  // time spent on them
   size_t describable = 0;      // goal instances with a unique description
+  size_t rejected = 0;         // drawn episodes the oracle did not solve
+  std::vector<SubtaskRecord> oracle_records;  // the oracle's runs of the kept episodes
 };
 
 // Draws every random choice from std::mt19937_64(seed). Throws

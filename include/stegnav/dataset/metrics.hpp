@@ -36,6 +36,7 @@ nlohmann::json to_json(const SuccessProtocol& protocol);
 
 // What happened in one subtask (the evaluator fills it in).
 struct SubtaskRecord {
+  std::string scene_id;  // with episode_id, names the episode (ids repeat across scenes)
   EpisodeId episode_id;
   int subtask_index = 0;
   Modality modality = Modality::object;

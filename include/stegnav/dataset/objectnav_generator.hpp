@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "stegnav/dataset/generation_scene.hpp"
 #include "stegnav/dataset/objectnav_episode.hpp"
@@ -27,10 +28,16 @@ struct ObjectNavGeneratorConfig {
   std::string scene_dataset_config = "stegnav-generated";
 };
 
+struct ObjectNavGenerationReport {
+  size_t rejected = 0;                        // starts the oracle did not solve
+  std::vector<SubtaskRecord> oracle_records;  // the oracle's runs of the kept episodes
+};
+
 // `category_counts` holds the episodes made so far per category (across the
 // split) and is updated. Throws stegnav::Error naming the scene when it has
 // none of the six categories, or no start qualifies.
 ObjectNavFile generate_objectnav_file(const GenerationScene& scene, const ObjectNavGeneratorConfig& config,
-                                      std::uint64_t seed, std::map<std::string, size_t>* category_counts);
+                                      std::uint64_t seed, std::map<std::string, size_t>* category_counts,
+                                      ObjectNavGenerationReport* report = nullptr);
 
 }  // namespace stegnav::dataset

@@ -42,11 +42,13 @@ struct SceneGenerationRecord {
   size_t goals = 0;       // goal instances with view points in the scene
   size_t view_points = 0;
   size_t images = 0;      // image goals rendered
+  size_t rejected = 0;    // drawn episodes the oracle did not solve (dropped)
   double load_seconds = 0.0, view_point_seconds = 0.0, image_seconds = 0.0, seconds = 0.0;
 };
 
 struct SplitGenerationReport {
   std::vector<SceneGenerationRecord> scenes;
+  std::vector<SubtaskRecord> oracle_records;  // the geodesic oracle on every kept episode
   double seconds = 0.0;
 };
 
@@ -57,6 +59,7 @@ std::vector<std::string> scene_folders(const std::string& scenes_dir);
 using SceneProgress = std::function<void(const SceneGenerationRecord& record, size_t done, size_t total)>;
 SplitGenerationReport generate_split(const std::string& scenes_dir, const std::string& out_dir,
                                      const SplitGeneratorConfig& config, const SceneProgress& progress = {});
+// Counts, timings, and the oracle's SR and SPL under each protocol.
 nlohmann::json to_json(const SplitGenerationReport& report, const SplitGeneratorConfig& config);
 
 }  // namespace stegnav::dataset

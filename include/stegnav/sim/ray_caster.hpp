@@ -18,12 +18,17 @@ struct RayHit {
   Vec3f normal = Vec3f::Zero();  // unit geometric normal (not oriented to the ray)
 };
 
+// BVH build quality: `high` (spatial splits) traces fastest and is what
+// rendering wants; `medium` builds several times faster, for a scene that is
+// traced only a little (the generator's validation of a candidate house).
+enum class BvhQuality { medium, high };
+
 class EmbreeScene;
 struct ShadingTable;
 
 class RayCaster {
  public:
-  explicit RayCaster(SceneAssetPtr scene);
+  explicit RayCaster(SceneAssetPtr scene, BvhQuality quality = BvhQuality::high);
   ~RayCaster();
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
