@@ -1,5 +1,6 @@
 #include "stegnav/dataset/oracle.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -31,7 +32,17 @@ double remaining_after(const sim::NavGrid& grid, const std::vector<Vec3f>& path,
   return best;
 }
 
-// One subtask: walks to the nearest of `goals`, returns its record.
+// Drops the target and the view points within kPocket_m of it: when the
+// oracle is stuck before a target, its neighbours are in the same pocket.
+constexpr float kPocket_m = 0.75f;
+void drop_pocket(std::vector<Vec3f>* open, const Vec3f& target) {
+  open->erase(std::remove_if(open->begin(), open->end(),
+                             [&](const Vec3f& p) { return (p - target).norm() <= kPocket_m; }),
+              open->end());
+}
+
+// One subtask: walks to the nearest of `goals`; when stuck before it, on to
+// the nearest view point outside its pocket. Returns the subtask's record.
 SubtaskRecord run_subtask(sim::AgentBody* body, const std::vector<Vec3f>& goals, sim::GeodesicPlanner* planner,
                           const OracleConfig& config) {
   SubtaskRecord record;
@@ -40,9 +51,18 @@ SubtaskRecord run_subtask(sim::AgentBody* body, const std::vector<Vec3f>& goals,
   STEGNAV_CHECK(d0.has_value(), "oracle: the subtask's goal is unreachable");
   record.d0_m = std::max(*d0, 1e-6);
   const double walked_before = body->path_length_m();
+  std::vector<Vec3f> open = goals;
+  Vec3f target = goals[nearest];
   GeodesicFollower follower(planner, config.stop_distance_m);
   while (record.steps < config.max_steps) {
-    const Action action = follower.next_action(*body, goals[nearest]);
+    const Action action = follower.next_action(*body, target);
+    if (action == Action::subtask_stop && follower.stuck()) {
+      drop_pocket(&open, target);
+      if (!open.empty() && planner->distance_to_nearest(body->state().position_m, open, &nearest)) {
+        target = open[nearest];
+        continue;  // choosing another target is no action
+      }
+    }
     ++record.steps;
     if (action == Action::subtask_stop) {
       record.called_stop = true;
@@ -112,6 +132,7 @@ std::optional<int> GeodesicFollower::best_turns(const sim::AgentBody& body, bool
 }
 
 Action GeodesicFollower::next_action(const sim::AgentBody& body, const Vec3f& target_m) {
+  stuck_ = false;
   const std::vector<Vec3f>& path = path_from(body, target_m);
   if (path.size() < 2 || rest_.front() <= stop_distance_m_) return Action::subtask_stop;
   // by the quick prediction along the path; past corners it misjudges, by
@@ -125,7 +146,10 @@ Action GeodesicFollower::next_action(const sim::AgentBody& body, const Vec3f& ta
     }
     turns = best_turns(body, true);
   }
-  if (!turns) return Action::subtask_stop;  // no step gets closer
+  if (!turns) {  // no step gets closer
+    stuck_ = rest_.front() > body.config().forward_step_m;
+    return Action::subtask_stop;
+  }
   if (*turns == 0) return Action::move_forward;
   return *turns > 0 ? Action::turn_left : Action::turn_right;
 }

@@ -13,9 +13,11 @@
 // when already facing it. Where that finds no step that gets closer (past
 // corners the prediction misjudges), the grid distance field of the target
 // decides. It calls subtask_stop within stop_distance_m of
-// the target, or when no step gets closer: within half a step of it, or
-// stuck before a passage too narrow for any of its headings (the episode
-// generators drop such episodes).
+// the target, or when no step gets closer: within a step of it, or stuck
+// before a passage too narrow for any of its headings. When stuck, run_oracle
+// turns to the nearest view point more than 0.75 m from the one it could not
+// reach (the rest of that pocket); the episode generators drop episodes it
+// still cannot solve.
 #include <optional>
 #include <vector>
 
@@ -34,6 +36,9 @@ class GeodesicFollower {
   GeodesicFollower(sim::GeodesicPlanner* planner, double stop_distance_m);
   // The next action towards `target_m`.
   Action next_action(const sim::AgentBody& body, const Vec3f& target_m);
+  // After a subtask_stop: true when it stopped more than a step from the
+  // target because no step got closer.
+  bool stuck() const { return stuck_; }
 
  private:
   // The path from where the body stands: the last plan while its next
@@ -50,6 +55,7 @@ class GeodesicFollower {
   std::vector<double> rest_;  // rest_[i]: length of path_ from waypoint i on
   Vec3f field_target_ = Vec3f::Zero();
   std::vector<float> field_;  // grid distance of every node to field_target_
+  bool stuck_ = false;
 };
 
 struct OracleConfig {
