@@ -63,6 +63,11 @@ target_link_libraries(stegnav_scene PUBLIC stegnav_sim stegnav_core PRIVATE Open
 stegnav_stage_library(dataset)
 target_link_libraries(stegnav_dataset PUBLIC stegnav_scene stegnav_sim stegnav_core PRIVATE ZLIB::ZLIB)
 
+# the detector and appearance features; the simulated detector reads the
+# instance buffer it is handed, never the simulator itself
+stegnav_stage_library(perception)
+target_link_libraries(stegnav_perception PUBLIC stegnav_core PRIVATE OpenCV::imgproc OpenCV::core)
+
 # the agent side: never links sim, scene, dataset or eval (no ground truth)
 stegnav_stage_library(vlm)
 target_link_libraries(stegnav_vlm PUBLIC stegnav_core PRIVATE CURL::libcurl OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
@@ -70,7 +75,7 @@ target_link_libraries(stegnav_vlm PUBLIC stegnav_core PRIVATE CURL::libcurl Open
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(stegnav ${cli_sources})
 target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(stegnav PRIVATE stegnav_vlm stegnav_dataset stegnav_scene stegnav_sim stegnav_core
+target_link_libraries(stegnav PRIVATE stegnav_vlm stegnav_perception stegnav_dataset stegnav_scene stegnav_sim stegnav_core
                               OpenCV::imgproc OpenCV::core)
 
 if(STEGNAV_BUILD_TESTS)
@@ -103,6 +108,7 @@ if(STEGNAV_BUILD_TESTS)
   stegnav_stage_tests(scene stegnav_scene)
   stegnav_stage_tests(sim stegnav_sim)
   stegnav_stage_tests(dataset stegnav_dataset)
+  stegnav_stage_tests(perception stegnav_perception)
   stegnav_stage_tests(vlm stegnav_vlm)
   stegnav_stage_tests(cli stegnav_sim)
   if(TARGET test_cli)

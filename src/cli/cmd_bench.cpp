@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <thread>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -25,6 +26,9 @@ options:
   --seconds S    time per renderer and size (default 2)
   --threads N    render threads (default 0 = all cores)
   --renderers L  comma list (default embree-raw-depth,embree,osmesa)
+  --mode M       frames (default): one frame at a time, spread over the render
+                 threads; parallel: one renderer a core, each single-threaded,
+                 rendering at once (how a batch evaluation renders), frames/s summed
   --json         one JSON array of {renderer, width, height, fps, mrays_per_s, triangles}
 )";
 
@@ -54,8 +58,10 @@ std::vector<std::string> split_list(const std::string& text) {
   return parts;
 }
 
-Measurement measure(sim::Renderer& renderer, const sim::SceneAsset& scene, int width, int height,
-                    double seconds) {
+// Frames rendered by one renderer for `seconds` (after a warm-up), the
+// camera turning through twelve headings.
+int render_for(sim::Renderer& renderer, const sim::SceneAsset& scene, int width, int height, double seconds,
+               double* elapsed_s) {
   Camera camera;
   camera.intrinsics = {width, height, 90.0};
   camera.pose.position_m = scene.bounds.center_m();
@@ -63,18 +69,54 @@ Measurement measure(sim::Renderer& renderer, const sim::SceneAsset& scene, int w
   camera.pose.pitch_deg = -30.0;
   sim::Frame frame;
   for (int i = 0; i < 3; ++i) renderer.render(camera, &frame);  // warm-up
-  Measurement m{renderer.name(), width, height};
   const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = process_cpu_seconds();
+  int frames = 0;
   double elapsed = 0.0;
-  while (elapsed < seconds || m.frames < 10) {
-    camera.pose.yaw_deg = 30.0 * (m.frames % 12);
+  while (elapsed < seconds || frames < 10) {
+    camera.pose.yaw_deg = 30.0 * (frames % 12);
     renderer.render(camera, &frame);
-    ++m.frames;
+    ++frames;
     elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  *elapsed_s = elapsed;
+  return frames;
+}
+
+// `workers` renderers (one per thread) render at once; frames/s is their sum.
+// workers == 0: one renderer that spreads each frame over the render threads.
+Measurement measure(const std::string& name, const sim::RayCasterPtr& caster, const sim::RenderConfig& config,
+                    int workers, int width, int height, double seconds) {
+  Measurement m{name, width, height};
+  const double cpu_start = process_cpu_seconds();
+  if (workers == 0) {
+    auto renderer = sim::make_renderer(sim::parse_renderer_kind(name), caster, config);
+    m.renderer = renderer->name();
+    double elapsed = 0.0;
+    m.frames = render_for(*renderer, caster->scene(), width, height, seconds, &elapsed);
+    m.fps = m.frames / elapsed;
+  } else {
+    sim::RenderConfig one_thread = config;
+    one_thread.threads = 1;
+    std::vector<std::unique_ptr<sim::Renderer>> renderers;
+    for (int w = 0; w < workers; ++w) {
+      renderers.push_back(sim::make_renderer(sim::parse_renderer_kind(name), caster, one_thread));
+    }
+    m.renderer = renderers.front()->name();
+    std::vector<int> frames(workers, 0);
+    std::vector<double> elapsed(workers, 0.0);
+    std::vector<std::thread> threads;
+    for (int w = 0; w < workers; ++w) {
+      threads.emplace_back([&, w] {
+        frames[w] = render_for(*renderers[w], caster->scene(), width, height, seconds, &elapsed[w]);
+      });
+    }
+    for (std::thread& t : threads) t.join();
+    for (int w = 0; w < workers; ++w) {
+      m.frames += frames[w];
+      m.fps += frames[w] / elapsed[w];
+    }
+  }
   m.cpu_ms_per_frame = 1e3 * (process_cpu_seconds() - cpu_start) / m.frames;
-  m.fps = m.frames / elapsed;
   m.mrays_per_s = m.fps * width * height / 1e6;
   return m;
 }
@@ -86,15 +128,19 @@ int bench_render(Args& args) {
   sim::RenderConfig config;
   config.threads = args.integer("--threads", 0);
   const auto names = split_list(args.value("--renderers").value_or("embree-raw-depth,embree,osmesa"));
+  const std::string mode = args.value("--mode").value_or("frames");
+  if (mode != "frames" && mode != "parallel") {
+    throw Error(cat("stegnav bench render: --mode = ", mode, ": must be frames or parallel"));
+  }
+  const int workers = mode == "parallel" ? std::max(1u, std::thread::hardware_concurrency()) : 0;
   args.finish();
 
   const auto scene = sim::load_scene(scene_path);
   auto caster = std::make_shared<const sim::RayCaster>(scene);
   std::vector<Measurement> results;
   for (const std::string& name : names) {
-    auto renderer = sim::make_renderer(sim::parse_renderer_kind(name), caster, config);
     for (auto [w, h] : {std::pair{256, 256}, std::pair{640, 480}}) {
-      results.push_back(measure(*renderer, *scene, w, h, seconds));
+      results.push_back(measure(name, caster, config, workers, w, h, seconds));
     }
   }
 
@@ -104,7 +150,7 @@ int bench_render(Args& args) {
     for (const Measurement& m : results) {
       out.push_back({{"renderer", m.renderer}, {"width", m.width}, {"height", m.height}, {"fps", m.fps},
                      {"mrays_per_s", m.mrays_per_s}, {"triangles", triangles}, {"frames", m.frames},
-                     {"cpu_ms_per_frame", m.cpu_ms_per_frame}});
+                     {"cpu_ms_per_frame", m.cpu_ms_per_frame}, {"mode", mode}});
     }
     std::printf("%s\n", out.dump(2).c_str());
     return 0;

@@ -106,6 +106,7 @@ std::optional<std::vector<Action>> ActionPlanner::plan(const sim::AgentBody& bod
                                                                               : config.turn_cost_m);
       const auto [it, fresh] = best.try_emplace(key(next), cost);
       if (!fresh && it->second <= cost) continue;
+      if (h[next.node()] == kUnreached) continue;
       it->second = cost;
       states.push_back({next, cost, s, action});
       open.push({cost + h[next.node()] / kOctileExcess, static_cast<int>(states.size()) - 1});

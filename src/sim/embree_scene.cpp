@@ -3,7 +3,9 @@
 #include <pmmintrin.h>
 #include <xmmintrin.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/log.hpp"
@@ -27,7 +29,10 @@ void set_ftz_daz() {
 
 EmbreeScene::EmbreeScene(const TriangleMesh& mesh, const std::string& what, RTCBuildQuality quality) {
   if (mesh.triangle_count() == 0) throw Error(cat(what, ": mesh has no triangles"));
-  device_ = rtcNewDevice("verbose=0");
+  // STEGNAV_EMBREE_CONFIG adds Embree device options (e.g. "isa=avx2") for experiments
+  const char* extra = std::getenv("STEGNAV_EMBREE_CONFIG");
+  const std::string device_config = std::string("verbose=0") + (extra != nullptr ? std::string(",") + extra : "");
+  device_ = rtcNewDevice(device_config.c_str());
   if (device_ == nullptr) throw Error("cannot create an Embree device");
   rtcSetDeviceErrorFunction(device_, on_device_error, nullptr);
 

@@ -5,6 +5,7 @@
 
 #include "stegnav/dataset/generation_scene.hpp"
 #include "stegnav/dataset/goat_generator.hpp"
+#include "stegnav/sim/scene_loader.hpp"
 #include "support/mesh_builders.hpp"
 #include "support/scene_files.hpp"
 #include "support/temp_dir.hpp"
@@ -85,6 +86,30 @@ TEST_CASE("generation scene: the island is the one the goals are reachable from,
   }
   const GoalInstance& instance = file.goals.at("room.glb_chair").front();
   CHECK(instance.lang_desc == "the red chair in the kitchen");
+}
+
+TEST_CASE("object visibility: a low wall in front hides about half the object", "[dataset]") {
+  TriangleMesh mesh = make_plane(Vec2f(-3, -3), Vec2f(3, 3), 0.0f);
+  const std::uint32_t box = add_material(&mesh, "box", Vec3f(0.8f, 0.1f, 0.1f));
+  const std::uint32_t wall = add_material(&mesh, "wall", Vec3f(0.5f, 0.5f, 0.5f));
+  add_box(&mesh, Vec3f(-0.5f, 0.0f, -2.5f), Vec3f(0.5f, 1.0f, -1.5f), box);
+  add_box(&mesh, Vec3f(-2.0f, 0.0f, -1.0f), Vec3f(2.0f, 0.5f, -0.9f), wall);
+  auto scene = sim::make_scene_asset("wall", mesh, instances_by_material(mesh, {1, 2, 3}),
+                                     make_annotations({"floor", "box", "wall"}));
+  auto caster = std::make_shared<const sim::RayCaster>(scene);
+  const ObjectVisibility object(caster, 2);
+  Camera camera;
+  camera.intrinsics = {128, 128, 90.0};
+  camera.pose.position_m = Vec3f(0.0f, 0.5f, 1.0f);  // level with the wall's top
+  const ObjectView view = object.measure(camera);
+  CHECK(view.box_in_frame);
+  CHECK(view.unoccluded_px > 200);
+  CHECK(view.visible_fraction() > 0.35);
+  CHECK(view.visible_fraction() < 0.65);
+  // from above the wall nothing hides it
+  camera.pose.position_m = Vec3f(0.0f, 3.0f, 1.0f);
+  camera.pose.pitch_deg = -45.0;
+  CHECK(object.measure(camera).visible_fraction() == Approx(1.0).margin(0.01));
 }
 
 }  // namespace stegnav::test
