@@ -46,8 +46,9 @@ void gradient_histogram(const cv::Mat& rgb, const cv::Mat& mask, const Appearanc
       const float dx = gx.at<float>(y, x), dy = gy.at<float>(y, x);
       const float magnitude = std::sqrt(dx * dx + dy * dy);
       if (magnitude < c.min_gradient) continue;
-      double angle_deg = std::atan2(dy, dx) * 180.0 / M_PI;
+      double angle_deg = std::atan2(dy, dx) * (180.0 / 3.14159265358979323846);
       if (angle_deg < 0) angle_deg += 180.0;
+      if (angle_deg >= 180.0) angle_deg -= 180.0;  // unsigned: theta and theta + 180 agree
       const int bin = std::min(c.orientations - 1, static_cast<int>(angle_deg / 180.0 * c.orientations));
       const int cell = (y * c.cells / c.resize_px) * c.cells + x * c.cells / c.resize_px;
       out[cell * c.orientations + bin] += magnitude;

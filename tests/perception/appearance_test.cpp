@@ -76,24 +76,34 @@ TEST_CASE("appearance is stable under a small shift and scale", "[perception]") 
 }
 
 TEST_CASE("a mask restricts the appearance to the object", "[perception]") {
-  // a red square inside a green box: masked to the square, the crop looks
-  // like a whole red reference image
-  RgbImage image = uniform_image(40, 20, 200, 20);
+  // the same red square inside a green and inside a magenta surround (of
+  // about the same brightness, so the square's edges look alike): masked to
+  // the square the two crops look alike, unmasked they do not
+  const auto square_on = [](std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    RgbImage image = uniform_image(40, r, g, b);
+    for (int y = 10; y < 30; ++y) {
+      for (int x = 10; x < 30; ++x) {
+        image.at(x, y, 0) = 220;
+        image.at(x, y, 1) = 20;
+        image.at(x, y, 2) = 20;
+      }
+    }
+    return image;
+  };
   Mask mask(40, 40);
   for (int y = 10; y < 30; ++y) {
-    for (int x = 10; x < 30; ++x) {
-      image.at(x, y, 0) = 220;
-      image.at(x, y, 1) = 20;
-      image.at(x, y, 2) = 20;
-      mask.at(x, y) = 255;
-    }
+    for (int x = 10; x < 30; ++x) mask.at(x, y) = 255;
   }
-  const AppearanceFeature reference = compute_appearance(uniform_image(20, 220, 20, 20));
-  const AppearanceFeature masked = compute_appearance(image, Box2i{0, 0, 40, 40}, &mask);
-  const AppearanceFeature unmasked = compute_appearance(image, Box2i{0, 0, 40, 40}, nullptr);
-  CHECK(cosine_similarity(reference, masked) > 0.9f);
-  CHECK(cosine_similarity(reference, unmasked) < cosine_similarity(reference, masked) - 0.2f);
+  const RgbImage on_green = square_on(20, 200, 20), on_magenta = square_on(255, 20, 255);
+  const Box2i box{0, 0, 40, 40};
+  const float masked = cosine_similarity(compute_appearance(on_green, box, &mask),
+                                         compute_appearance(on_magenta, box, &mask));
+  const float unmasked = cosine_similarity(compute_appearance(on_green, box, nullptr),
+                                           compute_appearance(on_magenta, box, nullptr));
+  CHECK(masked > 0.9f);
+  CHECK(unmasked < masked - 0.2f);
 
+  const RgbImage& image = on_green;
   Mask wrong(10, 10);
   CHECK_THROWS_WITH(compute_appearance(image, Box2i{0, 0, 40, 40}, &wrong),
                     "appearance: mask is 10x10, box is 40x40: must match");
