@@ -5,6 +5,8 @@
 namespace stegnav::dataset {
 namespace {
 
+constexpr size_t kGuideNeighbours = 2;
+
 std::string spoken(std::string category) {
   std::replace(category.begin(), category.end(), '_', ' ');
   return category;
@@ -85,8 +87,16 @@ std::optional<DescriptionFacts> describe(const scene::SceneInfo& info, const sce
     }
   }
   if (left > 0) return std::nullopt;
-  // a neighbour to find it by, as GOAT-Bench's descriptions give
-  if (facts.next_to.empty() && !object.next_to.empty()) facts.next_to.push_back(object.next_to.front().category);
+  // up to kGuideNeighbours neighbours to find it by, as GOAT-Bench's
+  // descriptions give (true of the object, so it stays unique)
+  for (const scene::ObjectRef& neighbour : object.next_to) {
+    if (facts.next_to.size() >= kGuideNeighbours) break;
+    const auto& listed = facts.next_to;
+    if (std::find(listed.begin(), listed.end(), neighbour.category) != listed.end()) continue;
+    DescriptionFacts more = facts;
+    more.next_to.push_back(neighbour.category);
+    if (has_neighbours(object, more.next_to)) facts = more;
+  }
   return facts;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "dataset/goat_planner.hpp"
 #include "dataset/goat_targets.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"
@@ -11,121 +12,6 @@
 
 namespace stegnav::dataset {
 namespace {
-
-int uniform_int(std::mt19937_64* rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(*rng); }
-
-template <typename T>
-const T& pick(const std::vector<T>& items, std::mt19937_64* rng) {
-  return items[static_cast<size_t>(uniform_int(rng, 0, static_cast<int>(items.size()) - 1))];
-}
-
-// Plans the subtasks of episodes, keeping the modality mix of the whole file.
-class EpisodePlanner {
- public:
-  EpisodePlanner(GoatTargets* targets, const GoatGeneratorConfig& config, std::mt19937_64* rng)
-      : targets_(*targets), config_(config), rng_(rng) {}
-
-  // One episode's subtasks; the file's modality counts change on commit().
-  std::vector<Subtask> plan() {
-    const std::vector<std::string> pool = draw_pool();
-    described_.clear();
-    shown_.clear();
-    pending_ = count_;
-    pending_total_ = total_;
-    std::vector<Subtask> tasks;
-    const int n = uniform_int(rng_, config_.min_subtasks, config_.max_subtasks);
-    for (int i = 0; i < n; ++i) tasks.push_back(subtask(pick(pool, rng_)));
-    return tasks;
-  }
-  void commit() {
-    count_ = pending_;
-    total_ = pending_total_;
-  }
-
- private:
-  std::vector<std::string> draw_pool() {
-    std::vector<std::string> categories = targets_.categories();
-    std::shuffle(categories.begin(), categories.end(), *rng_);
-    const int k = std::min(uniform_int(rng_, config_.min_targets, config_.max_targets),
-                           static_cast<int>(categories.size()));
-    categories.resize(static_cast<size_t>(k));
-    return categories;
-  }
-
-  // The share's weight, nudged up when the file has too few of the modality so far.
-  double weight(Modality m) const {
-    const double target = m == Modality::object        ? config_.object_share
-                          : m == Modality::description ? config_.description_share
-                                                       : config_.image_share;
-    const double share =
-        pending_total_ == 0 ? target : double(pending_.count(m) ? pending_.at(m) : 0) / pending_total_;
-    return std::max(0.02, target * (1.0 + 3.0 * (target - share)));
-  }
-
-  Subtask subtask(const std::string& category) {
-    std::set<Modality> ruled_out;
-    if (featured_description(category) == nullptr) ruled_out.insert(Modality::description);
-    while (true) {
-      std::vector<Modality> options;
-      std::vector<double> weights;
-      for (Modality m : kModalities) {
-        if (ruled_out.count(m) > 0) continue;
-        options.push_back(m);
-        weights.push_back(weight(m));
-      }
-      const Modality m = options[std::discrete_distribution<size_t>(weights.begin(), weights.end())(*rng_)];
-      Subtask task{category, m, {}, -1};
-      if (m == Modality::description) task.object_id = featured_description(category)->id;
-      if (m == Modality::image) {
-        const SceneGoal* shown = featured_image(category);
-        if (shown == nullptr) {
-          ruled_out.insert(Modality::image);
-          continue;
-        }
-        task.object_id = shown->id;
-        task.image_index = uniform_int(rng_, 0, static_cast<int>(targets_.images(*shown, rng_).size()) - 1);
-      }
-      ++pending_[m];
-      ++pending_total_;
-      return task;
-    }
-  }
-
-  // The episode's described instance of a category: drawn once, nullptr when none is unique.
-  const SceneGoal* featured_description(const std::string& category) {
-    if (described_.count(category)) return described_[category];
-    std::vector<const SceneGoal*> options;
-    for (const SceneGoal* goal : targets_.goals_of(category)) {
-      if (!targets_.description(*goal).empty()) options.push_back(goal);
-    }
-    return described_[category] = options.empty() ? nullptr : pick(options, rng_);
-  }
-
-  // The episode's shown instance: the described one when it has images, else
-  // another with images; nullptr when none has (up to 3 instances rendered).
-  const SceneGoal* featured_image(const std::string& category) {
-    if (shown_.count(category)) return shown_[category];
-    std::vector<const SceneGoal*> options = targets_.goals_of(category);
-    std::shuffle(options.begin(), options.end(), *rng_);
-    const SceneGoal* described = featured_description(category);
-    if (described != nullptr) {
-      options.erase(std::remove(options.begin(), options.end(), described), options.end());
-      options.insert(options.begin(), described);
-    }
-    const SceneGoal* shown = nullptr;
-    for (size_t i = 0; i < options.size() && i < 3 && shown == nullptr; ++i) {
-      if (!targets_.images(*options[i], rng_).empty()) shown = options[i];
-    }
-    return shown_[category] = shown;
-  }
-
-  GoatTargets& targets_;
-  const GoatGeneratorConfig& config_;
-  std::mt19937_64* rng_;
-  std::map<Modality, size_t> count_, pending_;  // committed episodes; with the one being planned
-  size_t total_ = 0, pending_total_ = 0;
-  std::map<std::string, const SceneGoal*> described_, shown_;  // this episode's featured instances
-};
 
 GoalInstance goal_instance(const SceneGoal& goal, GoatTargets* targets, std::mt19937_64* rng) {
   GoalInstance instance;

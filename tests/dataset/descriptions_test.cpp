@@ -30,7 +30,7 @@ TEST_CASE("descriptions: GOAT-Bench's style from category, colour, room and neig
                   object(2, "cabinet", "brown", "kitchen", "floor"), object(3, "kitchen_counter", "brown", "kitchen", "floor")};
   const auto facts = describe(info, info.objects[0]);
   REQUIRE(facts);
-  CHECK(description_text(*facts) == "the white refrigerator in the kitchen, next to the cabinet");
+  CHECK(description_text(*facts) == "the white refrigerator in the kitchen, next to the cabinet and the kitchen counter");
   CHECK(matching_objects(info, *facts) == std::vector<std::uint32_t>{1});
 }
 
@@ -45,7 +45,7 @@ TEST_CASE("descriptions: facts are added until no other instance matches", "[dat
   CHECK(description_text(*first) == "the red chair in the kitchen, next to the table");
   const auto second = describe(info, info.objects[1]);
   REQUIRE(second);
-  CHECK(description_text(*second) == "the red chair in the kitchen, next to another chair");
+  CHECK(description_text(*second) == "the red chair in the kitchen, next to another chair and the desk");
   CHECK(matching_objects(info, *second) == std::vector<std::uint32_t>{2});
   // two identical chairs with nothing to tell them apart get no description
   info.objects.push_back(object(7, "chair", "red", "bedroom", "floor"));

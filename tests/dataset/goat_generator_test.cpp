@@ -130,7 +130,7 @@ TEST_CASE("goat generator: the file round-trips and the same seed gives the same
   const TempDir temp;
   write_goat_file(temp.path("x.json.gz"), f.file);
   const GoatFile again = read_goat_file(temp.path("x.json.gz"));
-  CHECK(goat_to_json(again) == goat_to_json(read_goat_file(temp.path("x.json.gz"))));
+  CHECK(goat_to_json(again) == goat_to_json(f.file));
   REQUIRE(again.episodes.size() == f.file.episodes.size());
 
   GoatGeneratorConfig config;

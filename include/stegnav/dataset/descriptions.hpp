@@ -10,7 +10,9 @@
 // neighbours of each listed category). describe() starts from category,
 // colour and room, then adds what it stands on and its neighbours, each only
 // when it rules out an instance still matching, until no other instance of
-// the category matches; an instance that stays ambiguous gets none.
+// the category matches; an instance that stays ambiguous gets none. Then
+// neighbours are added up to two, to find it by (still true of it, so the
+// description stays unique).
 #include <cstdint>
 #include <optional>
 #include <string>

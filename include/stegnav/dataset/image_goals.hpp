@@ -25,7 +25,7 @@ struct ImageGoalConfig {
   double min_hfov_deg = 60.0, max_hfov_deg = 120.0;  // GOAT-Bench's range
   double min_object_coverage = 0.7;         // share of the object seen, in [0, 1]
   double min_frame_coverage = 0.02;         // share of the image the object fills
-  double min_distance_m = 0.6, max_distance_m = 3.5;  // camera to object centre, horizontally
+  double min_distance_m = 0.6, max_distance_m = 2.5;  // camera to object centre, horizontally
   double min_camera_height_m = 0.8, max_camera_height_m = 1.4;  // above the floor, inside the agent's cylinder
   double yaw_jitter_share = 0.15;           // yaw jitter, as a share of the HFOV
   int preview_px = 96;                      // preview width and height for the coverage test
