@@ -1,5 +1,7 @@
 #include "support/mesh_builders.hpp"
 
+#include "stegnav/scene/shapes.hpp"
+
 #include <cmath>
 
 #include "stegnav/core/error.hpp"
@@ -35,11 +37,7 @@ Vec3f sphere_point(const Vec3f& center_m, float radius_m, int i, int j, int slic
 }  // namespace
 
 std::uint32_t add_material(TriangleMesh* mesh, const std::string& name, const Vec3f& base_color) {
-  Material material;
-  material.name = name;
-  material.base_color = base_color;
-  mesh->materials.push_back(material);
-  return static_cast<std::uint32_t>(mesh->materials.size() - 1);
+  return scene::append_material(mesh, name, base_color);
 }
 
 void add_quad(TriangleMesh* mesh, const Vec3f& p0, const Vec3f& p1, const Vec3f& p2,
@@ -53,21 +51,7 @@ void add_quad(TriangleMesh* mesh, const Vec3f& p0, const Vec3f& p1, const Vec3f&
 }
 
 void add_box(TriangleMesh* mesh, const Vec3f& min_m, const Vec3f& max_m, std::uint32_t material) {
-  // one face per axis and side; tangents (u, v) with u x v = the outward normal
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int side = 0; side < 2; ++side) {
-      const int u = side == 1 ? (axis + 1) % 3 : (axis + 2) % 3;
-      const int v = side == 1 ? (axis + 2) % 3 : (axis + 1) % 3;
-      auto corner = [&](int du, int dv) {
-        Vec3f p;
-        p[axis] = side == 1 ? max_m[axis] : min_m[axis];
-        p[u] = du == 1 ? max_m[u] : min_m[u];
-        p[v] = dv == 1 ? max_m[v] : min_m[v];
-        return p;
-      };
-      add_quad(mesh, corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1), material);
-    }
-  }
+  scene::append_box(mesh, min_m, max_m, material);
 }
 
 void add_uv_sphere(TriangleMesh* mesh, const Vec3f& center_m, float radius_m, int slices,

@@ -25,7 +25,8 @@ void add_quad(TriangleMesh* mesh, const Vec3f& p0, const Vec3f& p1, const Vec3f&
               const Vec3f& p3, std::uint32_t material);
 
 // Appends an axis-aligned box: 12 outward-facing triangles, 4 vertices per
-// face (24 in all) so that each face keeps its own flat normal.
+// face (24 in all) so that each face keeps its own flat normal: the scene
+// stage's append_box (its new vertices get zero UVs).
 void add_box(TriangleMesh* mesh, const Vec3f& min_m, const Vec3f& max_m, std::uint32_t material);
 
 // Appends a UV sphere of `slices` (>= 3) around y and `stacks` (>= 2) from
