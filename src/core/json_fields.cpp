@@ -48,6 +48,8 @@ std::string JsonFields::where(const std::string& key) const {
   return cat(source_, ": ", prefix_.empty() ? key : prefix_ + "." + key);
 }
 
+std::string JsonFields::section() const { return prefix_.empty() ? source_ : cat(source_, ": ", prefix_); }
+
 const nlohmann::json* JsonFields::take(const char* key) {
   seen_.insert(key);
   auto it = object_.find(key);

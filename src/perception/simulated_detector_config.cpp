@@ -3,15 +3,6 @@
 namespace stegnav::perception {
 namespace {
 
-// "det.json: detector" for a nested section, "det.json" for a file of its own.
-std::string section_name(const JsonFields& fields) {
-  std::string where = fields.where("");
-  while (!where.empty() && (where.back() == '.' || where.back() == ' ' || where.back() == ':')) {
-    where.pop_back();
-  }
-  return where;
-}
-
 // "confusions": {"<true>": {"<reported>": probability, ...}, ...}; a given
 // table replaces the default one.
 void read_confusions(JsonFields* parent, SimulatedDetectorConfig* config) {
@@ -110,7 +101,7 @@ SimulatedDetectorConfig read_simulated_detector_config(JsonFields fields) {
   fields.read("structural_categories", &c.structural_categories);
   read_confusions(&fields, &c);
   fields.finish();
-  c.validate(section_name(fields));
+  c.validate(fields.section());
   return c;
 }
 

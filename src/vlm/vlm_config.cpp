@@ -5,15 +5,6 @@
 namespace stegnav::vlm {
 namespace {
 
-// "run.json: vlm" for a nested section, "vlm.json" for a file of its own.
-std::string section_name(const JsonFields& fields) {
-  std::string where = fields.where("");
-  while (!where.empty() && (where.back() == '.' || where.back() == ' ' || where.back() == ':')) {
-    where.pop_back();
-  }
-  return where;
-}
-
 void read_timeouts(JsonFields fields, VlmConfig* config) {
   fields.read("connect_ms", &config->connect_timeout_ms, [](long v) { return v >= 1; }, ">= 1");
   fields.read("total_ms", &config->total_timeout_ms, [](long v) { return v >= 1; }, ">= 1");
@@ -108,7 +99,7 @@ VlmConfig read_vlm_config(JsonFields fields) {
   fields.read("concurrency", &config.concurrency, [](int v) { return v >= 1 && v <= 1024; }, "in [1, 1024]");
   read_prices(&fields, &config.prices);
   fields.finish();
-  config.validate(section_name(fields));
+  config.validate(fields.section());
   return config;
 }
 

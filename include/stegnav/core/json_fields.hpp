@@ -52,6 +52,9 @@ class JsonFields {
   void finish() const;
 
   std::string where(const std::string& key) const;
+  // This object itself: "run.json: vlm" for a nested section, "vlm.json" at
+  // the top level of a file.
+  std::string section() const;
   const std::string& source() const { return source_; }
 
  private:
