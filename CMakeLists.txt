@@ -14,7 +14,7 @@ option(STEGNAV_BUILD_TESTS "Build the Catch2 test suite" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(OpenCVParts REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCVParts REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 find_package(embree 3.12 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(TBB REQUIRED)
@@ -23,6 +23,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(CURL REQUIRED)
+find_package(octomap 1.9 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
@@ -66,16 +67,35 @@ target_link_libraries(stegnav_dataset PUBLIC stegnav_scene stegnav_sim stegnav_c
 # the detector and appearance features; the simulated detector reads the
 # instance buffer it is handed, never the simulator itself
 stegnav_stage_library(perception)
-target_link_libraries(stegnav_perception PUBLIC stegnav_core PRIVATE OpenCV::imgproc OpenCV::core)
+target_link_libraries(stegnav_perception PUBLIC stegnav_core PRIVATE OpenCV::dnn OpenCV::imgproc OpenCV::core)
 
 # the agent side: never links sim, scene, dataset or eval (no ground truth)
 stegnav_stage_library(vlm)
-target_link_libraries(stegnav_vlm PUBLIC stegnav_core PRIVATE CURL::libcurl OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+target_link_libraries(stegnav_vlm PUBLIC stegnav_core PRIVATE stegnav_perception CURL::libcurl OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+
+# the agent's own maps: scene graph, OctoMap occupancy, frontiers. Built only
+# from RGB-D, pose and detections: links core and perception, never sim,
+# scene, dataset or eval.
+stegnav_stage_library(mapping)
+target_include_directories(stegnav_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(stegnav_mapping PUBLIC stegnav_perception stegnav_core
+                                      PRIVATE ${OCTOMAP_LIBRARIES} OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+
+# the STEGNav policy and the baselines: maps, VLM, perception; no ground truth
+stegnav_stage_library(agent)
+target_link_libraries(stegnav_agent PUBLIC stegnav_mapping stegnav_vlm stegnav_perception stegnav_core
+                                    PRIVATE OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+
+# the evaluation: runs agents in the simulator, scores, analyses, tabulates
+stegnav_stage_library(eval)
+target_link_libraries(stegnav_eval PUBLIC stegnav_agent stegnav_dataset stegnav_scene stegnav_sim
+                                          stegnav_mapping stegnav_vlm stegnav_perception stegnav_core
+                                   PRIVATE OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(stegnav ${cli_sources})
 target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(stegnav PRIVATE stegnav_vlm stegnav_perception stegnav_dataset stegnav_scene stegnav_sim stegnav_core
+target_link_libraries(stegnav PRIVATE stegnav_eval stegnav_agent stegnav_mapping stegnav_vlm stegnav_perception stegnav_dataset stegnav_scene stegnav_sim stegnav_core
                               OpenCV::imgproc OpenCV::core)
 
 if(STEGNAV_BUILD_TESTS)
@@ -108,9 +128,14 @@ if(STEGNAV_BUILD_TESTS)
   stegnav_stage_tests(scene stegnav_scene)
   stegnav_stage_tests(sim stegnav_sim)
   stegnav_stage_tests(dataset stegnav_dataset)
-  stegnav_stage_tests(perception stegnav_perception)
+  stegnav_stage_tests(perception stegnav_perception stegnav_dataset)
   stegnav_stage_tests(vlm stegnav_vlm)
+  stegnav_stage_tests(mapping stegnav_mapping)
+  stegnav_stage_tests(agent stegnav_agent)
+  stegnav_stage_tests(eval stegnav_eval)
   stegnav_stage_tests(cli stegnav_sim)
+  add_test(NAME "architecture: agent, mapping and vlm use no ground-truth stage"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering.sh)
   if(TARGET test_cli)
     add_dependencies(test_cli stegnav)
   endif()
@@ -120,4 +145,6 @@ endif()
 if(STEGNAV_BUILD_TESTS)
   add_executable(write_bench_scene benchmarks/write_bench_scene.cpp)
   target_link_libraries(write_bench_scene PRIVATE stegnav_test_support)
+  add_executable(mapping_occupancy_bench benchmarks/mapping_occupancy_bench.cpp)
+  target_link_libraries(mapping_occupancy_bench PRIVATE stegnav_mapping stegnav_sim stegnav_core)
 endif()

@@ -1,5 +1,6 @@
 # Finds the OpenCV modules stegnav uses from Debian's split -dev packages
-# (libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev), which
+# (libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev,
+# libopencv-dnn-dev for the ONNX detector and CLIP encoder), which
 # ship neither a CMake package nor a pkg-config file without libopencv-dev.
 # Defines one imported target per module: OpenCV::core, OpenCV::imgproc, ...
 find_path(OpenCVParts_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

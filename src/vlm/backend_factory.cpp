@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "stegnav/core/error.hpp"
+#include "stegnav/vlm/offline_reasoner.hpp"
 #include "vlm/reply_text.hpp"
 
 namespace stegnav::vlm {
@@ -48,12 +49,13 @@ BackendPtr make_backend(const VlmConfig& config) {
   config.validate("vlm config");
   BackendPtr backend;
   if (config.backend == "offline") {
-    // the only placeholder: the offline reasoner is registered with the agent
-    throw Error("vlm backend \"offline\" is not available yet (the offline reasoner comes with the agent)");
+    // the embedded default: no network, no key
+    backend = std::make_unique<OfflineReasoner>(config.offline, config.image);
+  } else {
+    // replay never reaches the network, so it needs no key
+    const std::string key = config.cache_mode == CacheMode::replay ? "" : read_api_key(config);
+    backend = std::make_unique<OpenAiBackend>(openai_options(config), key);
   }
-  // replay never reaches the network, so it needs no key
-  const std::string key = config.cache_mode == CacheMode::replay ? "" : read_api_key(config);
-  backend = std::make_unique<OpenAiBackend>(openai_options(config), key);
   if (config.cache_mode == CacheMode::off) return backend;
   return std::make_unique<CachedBackend>(std::move(backend), config.cache_dir, config.cache_mode);
 }

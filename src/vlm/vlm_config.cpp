@@ -71,6 +71,7 @@ void VlmConfig::validate(const std::string& where) const {
   if (concurrency < 1 || concurrency > 1024) {
     throw Error(cat(where, ": concurrency = ", concurrency, ": must be in [1, 1024]"));
   }
+  offline.validate(where);
 }
 
 VlmConfig read_vlm_config(JsonFields fields) {
@@ -98,6 +99,7 @@ VlmConfig read_vlm_config(JsonFields fields) {
   read_retries(fields.object("retries"), &config.retries);
   fields.read("concurrency", &config.concurrency, [](int v) { return v >= 1 && v <= 1024; }, "in [1, 1024]");
   read_prices(&fields, &config.prices);
+  config.offline = read_offline_reasoner_config(fields.object("offline"));
   fields.finish();
   config.validate(fields.section());
   return config;

@@ -4,6 +4,9 @@
 #include <fstream>
 
 #include "sample_requests.hpp"
+#include "stegnav/vlm/offline_reasoner.hpp"
+#include "stegnav/vlm/output_parsers.hpp"
+#include "support/run_command.hpp"
 #include "stegnav/vlm/backend_factory.hpp"
 #include "support/http_test_server.hpp"
 #include "support/temp_dir.hpp"
@@ -31,9 +34,45 @@ VlmConfig openai_config(const std::string& base_url) {
 
 }  // namespace
 
-TEST_CASE("the offline backend is not available yet", "[vlm][factory]") {
-  CHECK_THROWS_WITH(make_backend(VlmConfig{}),
-                    "vlm backend \"offline\" is not available yet (the offline reasoner comes with the agent)");
+namespace {
+
+VlmConfig offline_config() {
+  VlmConfig config;  // backend "offline" by default
+  config.offline.priors_path = stegnav::test::source_dir() + "/configs/priors/reasoner.json";
+  config.offline.room_priors_path = stegnav::test::source_dir() + "/configs/priors/room_categories.json";
+  return config;
+}
+
+}  // namespace
+
+TEST_CASE("the offline backend is the offline reasoner", "[vlm][factory]") {
+  const BackendPtr backend = make_backend(offline_config());
+  CHECK(dynamic_cast<OfflineReasoner*>(backend.get()) != nullptr);
+  CHECK(backend->identity().backend == "offline");
+  CHECK(backend->identity().model == "offline-reasoner-v1");
+  const VlmReply reply = backend->complete(samples::stop_request());
+  CHECK(reply.meta.backend == "offline");
+  // the sample carries prompt 4's system line and output format; no sofa was seen
+  CHECK_FALSE(parse_yes_no(reply.text));
+}
+
+TEST_CASE("the offline backend records and replays through the cache", "[vlm][factory]") {
+  stegnav::test::TempDir dir;
+  VlmConfig record = offline_config();
+  record.cache_dir = dir.root();
+  record.cache_mode = CacheMode::record;
+  const std::string text = make_backend(record)->complete(samples::stop_request()).text;
+  VlmConfig replay = record;
+  replay.cache_mode = CacheMode::replay;
+  const VlmReply again = make_backend(replay)->complete(samples::stop_request());
+  CHECK(again.text == text);
+  CHECK(again.meta.cache_hit);
+}
+
+TEST_CASE("a bad offline priors path is an error naming the file", "[vlm][factory]") {
+  VlmConfig config = offline_config();
+  config.offline.room_priors_path = "/nonexistent/rooms.json";
+  CHECK_THROWS_WITH(make_backend(config), "/nonexistent/rooms.json: cannot open file");
 }
 
 TEST_CASE("the key comes from the environment and is sent, not shown", "[vlm][factory]") {

@@ -97,6 +97,37 @@ TEST_CASE("config files are read strictly", "[vlm][config]") {
   CHECK_THROWS_WITH(read_vlm_config_file(dir.path("missing.json")), Catch::Contains("cannot open file"));
 }
 
+TEST_CASE("the offline section is read strictly", "[vlm][config]") {
+  const VlmConfig defaults = read("{}");
+  CHECK(defaults.offline.seed == 0);
+  CHECK(defaults.offline.priors_path == "configs/priors/reasoner.json");
+  CHECK(defaults.offline.room_priors_path == "configs/priors/room_categories.json");
+  CHECK(defaults.offline.navigation.relevance_threshold == 0.5);
+  const VlmConfig config = read(R"({"offline": {"seed": 42, "priors_path": "p.json", "room_priors_path": "r.json",
+    "noise": 0.1, "centre_fraction": 0.5, "prefilter": {"diversity": 0.3}, "grounding": {"sharpness": 6},
+    "navigation": {"relevance_threshold": 0.6}, "verification": {"max_distance_m": 1.0},
+    "identity": {"image_similarity": 0.8}}})");
+  CHECK(config.offline.seed == 42);
+  CHECK(config.offline.priors_path == "p.json");
+  CHECK(config.offline.room_priors_path == "r.json");
+  CHECK(config.offline.noise == 0.1);
+  CHECK(config.offline.centre_fraction == 0.5);
+  CHECK(config.offline.prefilter.diversity == 0.3);
+  CHECK(config.offline.grounding.sharpness == 6);
+  CHECK(config.offline.navigation.relevance_threshold == 0.6);
+  CHECK(config.offline.verification.max_distance_m == 1.0);
+  CHECK(config.offline.identity.image_similarity == 0.8);
+  CHECK(config.offline.to_json().at("prefilter").at("diversity") == 0.3);
+  CHECK_THROWS_WITH(read(R"({"offline": {"sead": 1}})"), "vlm.json: offline.sead: unknown field");
+  CHECK_THROWS_WITH(read(R"({"offline": {"prefilter": {"lookalike": 1}}})"),
+                    "vlm.json: offline.prefilter.lookalike: unknown field");
+  CHECK_THROWS_WITH(read(R"({"offline": {"seed": -1}})"), "vlm.json: offline.seed = -1: must be >= 0");
+  CHECK_THROWS_WITH(read(R"({"offline": {"navigation": {"relevance_threshold": 2}}})"),
+                    "vlm.json: offline.navigation.relevance_threshold = 2.0: must be in [0, 1]");
+  CHECK_THROWS_WITH(read(R"({"offline": {"centre_fraction": 0}})"),
+                    "vlm.json: offline.centre_fraction = 0.0: must be in (0, 1]");
+}
+
 TEST_CASE("command-line overrides", "[vlm][config]") {
   VlmConfig config;
   config.cache_dir = "cache";

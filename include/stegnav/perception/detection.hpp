@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "stegnav/core/detection.hpp"
 #include "stegnav/core/image.hpp"
 
 namespace stegnav::perception {
@@ -14,32 +15,11 @@ namespace stegnav::perception {
 // Only the eval side handles these; a Detection never carries one.
 enum class InstanceId : std::uint32_t {};
 
-// An axis-aligned pixel box, half-open: columns [x0, x1), rows [y0, y1).
-struct Box2i {
-  int x0 = 0;  // first column (in pixels)
-  int y0 = 0;  // first row (in pixels)
-  int x1 = 0;  // one past the last column (in pixels)
-  int y1 = 0;  // one past the last row (in pixels)
-
-  int width_px() const { return x1 - x0; }
-  int height_px() const { return y1 - y0; }
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  bool operator==(const Box2i& o) const {
-    return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1;
-  }
-};
-
-// A binary mask cropped to its detection's box: width_px() x height_px() of
-// the box, pixel (x, y) of the mask is frame pixel (box.x0 + x, box.y0 + y);
-// 255 = object, 0 = not.
-using Mask = Image<std::uint8_t, 1>;
-
-struct Detection {
-  std::string category;     // a vocabulary category, e.g. "chair"
-  float confidence = 0.0f;  // detector score in [0, 1]
-  Box2i box;                // tight box of the (uneroded) visible object
-  Mask mask;                // cropped to `box` (see Mask)
-};
+// The value types (Box2i, Mask, Detection) live in core, because an agent's
+// Observation carries detections; they are the same types here.
+using stegnav::Box2i;
+using stegnav::Detection;
+using stegnav::Mask;
 
 // Which draw of the noise a simulated detection is: the same key gives the
 // same detections. Learned detectors ignore it.

@@ -1,7 +1,7 @@
 #pragma once
 // Building the configured backend: the HTTP backend ("openai") or the offline
-// reasoner ("offline", not available yet: it comes with the agent), wrapped
-// in the record/replay cache unless cache_mode is off.
+// reasoner ("offline", offline_reasoner.hpp), wrapped in the record/replay
+// cache unless cache_mode is off.
 #include <string>
 
 #include "stegnav/vlm/backend.hpp"
@@ -19,8 +19,8 @@ OpenAiOptions openai_options(const VlmConfig& config);
 // file or the variable (never the key) when it is missing or empty.
 std::string read_api_key(const VlmConfig& config);
 
-// Throws stegnav::Error for the offline backend (not available yet) and for
-// a missing key. In replay mode no key is read: the network is never used.
+// Throws stegnav::Error for a missing key (openai) or a bad priors file
+// (offline). In replay mode no key is read: the network is never used.
 BackendPtr make_backend(const VlmConfig& config);
 
 // make_backend(config) with the config's price table.

@@ -8,6 +8,7 @@
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/vlm/accounting.hpp"
 #include "stegnav/vlm/image_encoding.hpp"
+#include "stegnav/vlm/offline_reasoner.hpp"
 #include "stegnav/vlm/response_cache.hpp"
 #include "stegnav/vlm/retry_policy.hpp"
 
@@ -31,6 +32,7 @@ struct VlmConfig {
   RetryPolicy retries;                                 // max_retries 4, backoff 500 ms .. 20 s
   int concurrency = 4;                                 // most requests in flight per backend
   PriceTable prices;                                   // model -> USD per million tokens
+  OfflineReasonerConfig offline;                       // "offline": the offline reasoner (seed, priors, rule weights)
 
   // Throws stegnav::Error naming the bad field, prefixed by `where`.
   void validate(const std::string& where) const;

@@ -1,0 +1,69 @@
+#pragma once
+// Runs one GOAT-Bench episode with an agent in the simulator: subtask after
+// subtask from where the previous one ended, scores each under the
+// protocol, and analyses each failure with ground truth.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "stegnav/agent/navigation_agent.hpp"
+#include "stegnav/dataset/goat_episode.hpp"
+#include "stegnav/dataset/metrics.hpp"
+#include "stegnav/eval/sim_embodiment.hpp"
+#include "stegnav/eval/subtask_result.hpp"
+#include "stegnav/perception/simulated_detector_config.hpp"
+#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/simulator.hpp"
+#include "stegnav/vlm/client.hpp"
+
+namespace stegnav::eval {
+
+// What a scene provides every episode in it, shared read-only by threads.
+struct SceneResources {
+  std::string mesh_path;
+  sim::RayCasterPtr caster;
+  std::shared_ptr<const sim::NavGrid> grid;
+  std::unordered_map<perception::InstanceId, std::string> instance_category;
+  std::vector<std::string> vocabulary;                // categories of the scene
+  std::map<std::uint32_t, Box3f> object_boxes;        // non-structural instances' boxes (error analysis)
+  double area_m2 = 0.0;                               // horizontal bounding-box area (the budget B)
+};
+
+// Loads the mesh + semantics, builds the navigable grid (GOAT-Bench's body).
+SceneResources load_scene_resources(const std::string& mesh_path, const sim::NavGridConfig& nav,
+                                    const std::vector<std::string>& structural_categories);
+
+struct EpisodeSettings {
+  sim::SimulatorConfig simulator;                  // the agent's camera and body
+  perception::SimulatedDetectorConfig detector;
+  EmbodimentConfig embodiment;
+  dataset::SuccessProtocol protocol;
+  std::uint64_t seed = 0;
+};
+
+struct EpisodeInput {
+  const dataset::GoatFile* file = nullptr;
+  const dataset::GoatEpisode* episode = nullptr;
+  std::string episode_dir;        // folder of the episode file (image goals are relative to it)
+  std::uint64_t episode_index = 0;  // global index in the run (noise keys)
+};
+
+struct EpisodeRun {
+  std::vector<SubtaskResult> subtasks;
+  nlohmann::json trace;  // per subtask: decisions (prompts, replies, goals, paths)
+};
+
+// `client` may be null for agents without a VLM. Throws stegnav::Error for
+// bad input (unreadable image goal, start off the floor); the batch runner
+// records it against the episode.
+EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& input, agent::NavigationAgent& agent,
+                            vlm::VlmClient* client, const EpisodeSettings& settings);
+
+// The agent's query for subtask `task` (reads an image goal's PNG).
+agent::Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
+                        const std::string& episode_dir);
+
+}  // namespace stegnav::eval

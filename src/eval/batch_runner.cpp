@@ -1,0 +1,243 @@
+#include "stegnav/eval/batch_runner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "stegnav/agent/frontier_agent.hpp"
+#include "stegnav/agent/prompt_template.hpp"
+#include "stegnav/agent/stegnav_agent.hpp"
+#include "stegnav/core/error.hpp"
+#include "stegnav/core/json_fields.hpp"
+#include "stegnav/core/log.hpp"
+#include "stegnav/core/room_priors.hpp"
+#include "stegnav/dataset/goat_io.hpp"
+#include "stegnav/dataset/split_layout.hpp"
+#include "stegnav/eval/episode_runner.hpp"
+#include "stegnav/eval/progress.hpp"
+#include "stegnav/eval/result_store.hpp"
+#include "stegnav/vlm/backend_factory.hpp"
+
+namespace stegnav::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Job {
+  std::shared_ptr<const dataset::GoatFile> file;
+  size_t episode = 0;      // index in file->episodes
+  std::string episode_dir;
+  std::string mesh_path;
+  std::uint64_t index = 0;  // global index (noise keys)
+};
+
+std::string trace_name(const dataset::GoatEpisode& e) {
+  std::string name = fs::path(dataset::scene_file_of(e.scene_id)).stem().string() + "__" + e.episode_id.str();
+  for (char& c : name) {
+    if (c == '/' || c == ' ') c = '_';
+  }
+  return name + ".json";
+}
+
+EpisodeResult episode_line(const dataset::GoatEpisode& e, const std::vector<SubtaskResult>& subtasks,
+                           double seconds, const std::string& error) {
+  EpisodeResult r;
+  r.key = EpisodeKey{e.scene_id, e.episode_id.str()};
+  r.subtasks = static_cast<int>(subtasks.size());
+  double spl = 0.0;
+  for (const SubtaskResult& s : subtasks) r.successes += s.success, spl += s.spl;
+  r.mean_spl = subtasks.empty() ? 0.0 : spl / subtasks.size();
+  r.wall_seconds = seconds;
+  r.crashed = !error.empty();
+  r.error = error;
+  return r;
+}
+
+// every subtask of a crashed episode, failed, with the error
+std::vector<SubtaskResult> crashed_subtasks(const dataset::GoatEpisode& e, const std::string& error) {
+  std::vector<SubtaskResult> results;
+  for (size_t t = 0; t < e.tasks.size(); ++t) {
+    SubtaskResult r;
+    r.record.scene_id = e.scene_id;
+    r.record.episode_id = e.episode_id;
+    r.record.subtask_index = static_cast<int>(t);
+    r.record.modality = e.tasks[t].modality;
+    r.record.d0_m = 1e-6;
+    r.record.stop_distance_m = std::numeric_limits<double>::infinity();
+    r.category = e.tasks[t].object_category;
+    r.crashed = true;
+    r.error_category = ErrorCategory::execution_or_stopping_failure;
+    r.failure_reason = error;
+    results.push_back(r);
+  }
+  return results;
+}
+
+}  // namespace
+
+RunSummary run_evaluation(const EvalOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const EvalConfig& config = options.config;
+  const dataset::SuccessProtocol protocol = dataset::success_protocol(config.protocol);
+  if (!fs::is_directory(options.scenes_dir)) throw Error(cat(options.scenes_dir, ": scenes folder not found"));
+  // the split: episode files, filtered by --first-episode-per-scene and --shard
+  std::vector<Job> jobs;
+  std::uint64_t global = 0;
+  for (const std::string& path : dataset::episode_files(options.episodes_dir)) {
+    auto file = std::make_shared<const dataset::GoatFile>(dataset::read_goat_file(path));
+    std::map<std::string, bool> scene_taken;
+    for (size_t e = 0; e < file->episodes.size(); ++e, ++global) {
+      const dataset::GoatEpisode& episode = file->episodes[e];
+      if (options.first_episode_per_scene && scene_taken[episode.scene_id]) continue;
+      scene_taken[episode.scene_id] = true;
+      if (static_cast<int>(global % static_cast<std::uint64_t>(options.shard.count)) != options.shard.index) continue;
+      Job job{file, e, fs::path(path).parent_path().string(), "", global};
+      job.mesh_path = dataset::resolve_scene_mesh(options.scenes_dir, episode.scene_id);
+      jobs.push_back(std::move(job));
+      if (options.max_episodes > 0 && static_cast<int>(jobs.size()) >= options.max_episodes) break;
+    }
+    if (options.max_episodes > 0 && static_cast<int>(jobs.size()) >= options.max_episodes) break;
+  }
+  // the run folder: manifest (checked on resume), store
+  const agent::PromptSet prompts = agent::PromptSet::load(config.stegnav.prompts_dir);
+  Manifest manifest = manifest_for_this_process(options.command_line);
+  manifest.config = to_json(config);
+  manifest.seeds = {{"run", config.seed}, {"vlm_offline", config.vlm.offline.seed}};
+  manifest.vlm_backend = config.agent == "frontier" ? "none" : config.vlm.backend;
+  manifest.vlm_model = config.vlm.backend == "offline" ? "offline-reasoner-v1" : config.vlm.model;
+  manifest.protocol = protocol.name;
+  manifest.profile = config.profile;
+  manifest.agent = config.agent;
+  manifest.ablation = config.agent == "stegnav" ? config.stegnav.ablation.name() : "";
+  manifest.scenes_dir = options.scenes_dir;
+  manifest.episodes_dir = options.episodes_dir;
+  manifest.shard = options.shard;
+  manifest.prompt_hashes = prompts.hashes();
+  manifest.prompt_hashes["reask"] = vlm::reask_template_hash();
+  fs::create_directories(options.out_dir);
+  if (options.resume && fs::exists(fs::path(options.out_dir) / "manifest.json")) {
+    Manifest previous = read_manifest(options.out_dir);
+    if (previous.config != manifest.config || previous.protocol != manifest.protocol ||
+        previous.agent != manifest.agent) {
+      throw Error(cat(options.out_dir, "/manifest.json: --resume with another config, protocol or agent"));
+    }
+    previous.resumes.push_back(ResumeEntry{iso8601_utc_now(), host_name(), options.command_line});
+    manifest = previous;
+  }
+  ResultStore store(options.out_dir, options.resume ? OpenMode::resume : OpenMode::create);
+  write_manifest(options.out_dir, manifest);
+  if (options.write_traces) fs::create_directories(fs::path(options.out_dir) / "traces");
+
+  // what is left to do
+  std::vector<Job> todo;
+  size_t subtasks_total = 0;
+  for (const Job& job : jobs) {
+    const dataset::GoatEpisode& e = job.file->episodes[job.episode];
+    subtasks_total += e.tasks.size();
+    if (!store.episode_done(EpisodeKey{e.scene_id, e.episode_id.str()})) todo.push_back(job);
+  }
+  ProgressReporter progress(jobs.size(), subtasks_total);
+  {
+    size_t successes = 0;
+    double spl = 0.0;
+    const std::vector<SubtaskResult> done = store.subtasks();
+    for (const SubtaskResult& s : done) successes += s.success, spl += s.spl;
+    progress.add_resumed(store.finished_episodes().size(), done.size(), successes, spl);
+  }
+
+  // scenes are loaded once and shared read-only
+  std::mutex scenes_mutex;
+  std::map<std::string, std::shared_ptr<const SceneResources>> scenes;
+  auto scene_for = [&](const std::string& mesh) {
+    std::lock_guard<std::mutex> lock(scenes_mutex);
+    auto& slot = scenes[mesh];
+    if (!slot) {
+      slot = std::make_shared<const SceneResources>(
+          load_scene_resources(mesh, config.nav, config.detector.structural_categories));
+    }
+    return slot;
+  };
+  const RoomPriors priors = read_room_priors_file("configs/priors/room_categories.json");
+  EpisodeSettings settings;
+  settings.simulator = config.simulator;
+  settings.simulator.render.threads = 1;
+  settings.detector = config.detector;
+  settings.embodiment = config.embodiment;
+  settings.protocol = protocol;
+  settings.seed = config.seed;
+
+  std::atomic<size_t> next{0};
+  std::mutex error_mutex;
+  std::string fatal;
+  auto worker = [&] {
+    // one VLM client and one agent a thread
+    std::unique_ptr<vlm::VlmClient> client;
+    agent::NavigationAgentPtr agent;
+    try {
+      if (config.agent == "frontier") {
+        agent = std::make_unique<agent::FrontierAgent>(config.stegnav, priors);
+      } else {
+        client = std::make_unique<vlm::VlmClient>(vlm::make_backend(config.vlm), config.vlm.prices);
+        agent = std::make_unique<agent::StegnavAgent>(config.stegnav, priors, client.get());
+      }
+    } catch (const Error& e) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      fatal = e.what();
+      next = todo.size();
+      return;
+    }
+    for (size_t k = next++; k < todo.size(); k = next++) {
+      const Job& job = todo[k];
+      const dataset::GoatEpisode& e = job.file->episodes[job.episode];
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<SubtaskResult> results;
+      std::string error;
+      nlohmann::json trace;
+      try {
+        const std::shared_ptr<const SceneResources> scene = scene_for(job.mesh_path);
+        EpisodeInput input{job.file.get(), &e, job.episode_dir, job.index};
+        EpisodeRun run = run_goat_episode(*scene, input, *agent, client.get(), settings);
+        results = std::move(run.subtasks);
+        trace = std::move(run.trace);
+      } catch (const std::exception& ex) {
+        error = ex.what();
+        results = crashed_subtasks(e, error);
+      }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      try {
+        for (const SubtaskResult& r : results) {
+          store.append_subtask(r);
+          progress.subtask_done(r.success, r.spl);
+        }
+        store.append_episode(episode_line(e, results, seconds, error));
+        progress.episode_done();
+        if (options.write_traces && !trace.is_null()) {
+          write_json_file((fs::path(options.out_dir) / "traces" / trace_name(e)).string(),
+                          {{"scene", e.scene_id}, {"episode", e.episode_id.str()}, {"subtasks", trace}});
+        }
+      } catch (const Error& ex) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        fatal = ex.what();  // the store failed (full disk, ...): stop, keep what is written
+        next = todo.size();
+        return;
+      }
+    }
+  };
+  const int threads = std::max(1, std::min<int>(config.threads, static_cast<int>(todo.size())));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  progress.finish();
+  if (!fatal.empty()) throw Error(fatal);
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  RunSummary summary = summarise_run(store.subtasks(), store.episodes(), protocol, config.profile, wall);
+  write_run_summary(options.out_dir, summary);
+  return summary;
+}
+
+}  // namespace stegnav::eval

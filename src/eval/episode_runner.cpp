@@ -1,0 +1,217 @@
+#include "stegnav/eval/episode_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <set>
+
+#include "stegnav/core/error.hpp"
+#include "stegnav/core/image_io.hpp"
+#include "stegnav/dataset/ids.hpp"
+#include "stegnav/eval/error_analysis.hpp"
+#include "stegnav/perception/simulated_detector.hpp"
+#include "stegnav/sim/geodesic.hpp"
+#include "stegnav/sim/scene_loader.hpp"
+
+namespace stegnav::eval {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+nlohmann::json to_json(const agent::DecisionRecord& d) {
+  nlohmann::json path = nlohmann::json::array();
+  for (const Vec3f& p : d.path) path.push_back({p.x(), p.y(), p.z()});
+  nlohmann::json j = {{"step", d.step},         {"goal", d.goal},         {"goal_kind", d.goal_kind},
+                      {"outcome", d.outcome},   {"travelled_m", d.travelled_m}, {"actions", d.actions},
+                      {"path", path},           {"prompts", d.prompts},   {"goal_category", d.goal_category}};
+  if (d.goal_has_position) j["goal_position"] = {d.goal_position_m.x(), d.goal_position_m.y(), d.goal_position_m.z()};
+  return j;
+}
+
+}  // namespace
+
+SceneResources load_scene_resources(const std::string& mesh_path, const sim::NavGridConfig& nav,
+                                    const std::vector<std::string>& structural_categories) {
+  SceneResources r;
+  r.mesh_path = mesh_path;
+  sim::SceneAssetPtr asset = sim::load_scene(mesh_path);
+  r.caster = std::make_shared<const sim::RayCaster>(asset);
+  r.grid = std::make_shared<const sim::NavGrid>(sim::NavGrid::build(*r.caster, nav));
+  const std::set<std::string> structural(structural_categories.begin(), structural_categories.end());
+  std::set<std::string> vocabulary;
+  for (const sim::SemanticObject& object : asset->semantics.objects()) {
+    r.instance_category[static_cast<perception::InstanceId>(object.id)] = object.category;
+    vocabulary.insert(object.category);
+  }
+  r.vocabulary.assign(vocabulary.begin(), vocabulary.end());
+  // instance boxes from the render triangles (works for real HM3D too)
+  const TriangleMesh& mesh = asset->mesh;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const std::uint32_t id = asset->instance_of_triangle(t);
+    if (id == 0) continue;
+    const sim::SemanticObject* object = asset->semantics.find(id);
+    if (object == nullptr || structural.count(object->category)) continue;
+    Box3f& box = r.object_boxes[id];
+    for (int k = 0; k < 3; ++k) box.extend(mesh.positions_m[mesh.indices[3 * t + static_cast<size_t>(k)]]);
+  }
+  const Vec3f size = asset->bounds.size_m();
+  r.area_m2 = static_cast<double>(size.x()) * size.z();
+  return r;
+}
+
+agent::Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
+                        const std::string& episode_dir) {
+  const dataset::Subtask& subtask = episode.tasks.at(task);
+  agent::Query query;
+  query.category = subtask.object_category;
+  query.modality = static_cast<agent::QueryModality>(static_cast<int>(subtask.modality));
+  if (subtask.modality == dataset::Modality::object) return query;
+  const std::vector<const dataset::GoalInstance*> instances = dataset::accepted_instances(file, episode, task);
+  STEGNAV_CHECK(!instances.empty(), "an instance subtask without its instance");
+  const dataset::GoalInstance& goal = *instances.front();
+  if (subtask.modality == dataset::Modality::description) {
+    query.description = goal.lang_desc;
+    if (query.description.empty()) {
+      throw Error(cat(dataset::episode_context(file, episode), "subtask ", task, ": instance ",
+                      goal.object_id.str(), " has no lang_desc"));
+    }
+  } else {
+    const dataset::ImageGoal& image = goal.image_goals.at(static_cast<size_t>(subtask.image_index));
+    if (image.image_path.empty()) {
+      throw Error(cat(dataset::episode_context(file, episode), "subtask ", task, ": image goal ",
+                      subtask.image_index, " of ", goal.object_id.str(), " has no image file"));
+    }
+    query.reference_image = read_rgb_image(episode_dir + "/" + image.image_path);
+  }
+  return query;
+}
+
+EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& input, agent::NavigationAgent& agent,
+                            vlm::VlmClient* client, const EpisodeSettings& settings) {
+  const dataset::GoatFile& file = *input.file;
+  const dataset::GoatEpisode& episode = *input.episode;
+  EpisodeRun run;
+  run.trace = nlohmann::json::array();
+  sim::Simulator simulator(scene.caster, scene.grid, settings.simulator);
+  perception::SimulatedDetector detector(settings.detector, scene.vocabulary);
+  sim::AgentState start;
+  start.position_m = episode.start.position_m;
+  start.yaw_deg = yaw_deg_from_quat(quat_from_xyzw(episode.start.rotation_xyzw));
+  start.pitch_deg = settings.simulator.camera.hfov_deg > 0 ? 0.0 : 0.0;
+  simulator.reset(start);
+  EmbodimentConfig embodiment_config = settings.embodiment;
+  embodiment_config.max_actions = settings.protocol.max_steps;
+  SimEmbodiment body(&simulator, scene.caster, &detector, &scene.instance_category, embodiment_config,
+                     settings.seed, input.episode_index);
+  sim::GeodesicPlanner geodesic(*scene.grid);
+
+  agent::EpisodeContext context;
+  context.seed = settings.seed ^ (input.episode_index * 0x9E3779B97F4A7C15ull);
+  context.scene_area_m2 = scene.area_m2;
+  context.episode_label = cat(episode.scene_id, "/", episode.episode_id.str());
+  agent.begin_episode(context);
+
+  std::set<std::uint32_t> seen_before;
+  std::set<std::uint32_t> reached_before;
+  std::map<std::uint32_t, std::string> category_of;
+  for (const auto& [id, category] : scene.instance_category) category_of[static_cast<std::uint32_t>(id)] = category;
+
+  for (size_t t = 0; t < episode.tasks.size(); ++t) {
+    const auto started = std::chrono::steady_clock::now();
+    SubtaskResult result;
+    result.record.scene_id = episode.scene_id;
+    result.record.episode_id = episode.episode_id;
+    result.record.subtask_index = static_cast<int>(t);
+    result.record.modality = episode.tasks[t].modality;
+    result.category = episode.tasks[t].object_category;
+    const std::vector<const dataset::GoalInstance*> instances = dataset::accepted_instances(file, episode, t);
+    const std::vector<Vec3f> goals = dataset::view_point_positions(instances);
+    std::set<std::uint32_t> targets;
+    for (const dataset::GoalInstance* g : instances) {
+      if (const auto id = dataset::semantic_id_of(g->object_id)) targets.insert(*id);
+    }
+    const Vec3f from = simulator.body().state().position_m;
+    const double walked_before = simulator.body().path_length_m();
+    result.record.d0_m = std::max(geodesic.distance_to_nearest(from, goals).value_or(kInfinity), 1e-6);
+    const vlm::KindTotals vlm_before = client ? client->accounting().overall() : vlm::KindTotals{};
+    body.begin_subtask();
+    agent::SubtaskOutcome outcome;
+    FailureEvidence evidence;
+    try {
+      if (!std::isfinite(result.record.d0_m)) {
+        throw Error(cat(dataset::episode_context(file, episode), "subtask ", t,
+                        ": no view point of the goal is reachable from the start"));
+      }
+      const agent::Query query = make_query(file, episode, t, input.episode_dir);
+      evidence.instance_query = query.instance_specific();
+      outcome = agent.run_subtask(query, body);
+    } catch (const Error& e) {
+      result.crashed = true;
+      result.failure_reason = e.what();
+    }
+    result.record.steps = body.actions();
+    result.record.called_stop = body.stopped();
+    result.record.path_length_m = simulator.body().path_length_m() - walked_before;
+    result.record.stop_distance_m =
+        geodesic.distance_to_nearest(simulator.body().state().position_m, goals).value_or(kInfinity);
+    if (!std::isfinite(result.record.d0_m)) result.record.d0_m = 1e-6;
+    const dataset::SubtaskScore score = dataset::score_subtask(result.record, settings.protocol);
+    result.success = score.success && !result.crashed;
+    result.spl = result.success ? score.spl : 0.0;
+    result.high_level_steps = outcome.high_level_steps;
+    if (client != nullptr) {
+      const vlm::KindTotals after = client->accounting().overall();
+      result.vlm_calls = static_cast<int>(after.calls - vlm_before.calls);
+      result.prompt_tokens = after.prompt_tokens - vlm_before.prompt_tokens;
+      result.completion_tokens = after.completion_tokens - vlm_before.completion_tokens;
+      result.vlm_retries = static_cast<int>(after.retries - vlm_before.retries);
+      result.vlm_fallbacks = static_cast<int>(after.fallbacks - vlm_before.fallbacks);
+    }
+    // the error analysis, after the fact
+    nlohmann::json decisions = nlohmann::json::array();
+    for (const agent::DecisionRecord& d : outcome.decisions) {
+      nlohmann::json j = to_json(d);
+      if (d.goal_kind == "object" && !d.goal_box.empty()) {
+        const auto identity = identify_instance(d.goal_box, scene.object_boxes);
+        evidence.decided_instances.push_back(identity);
+        j["ground_truth_instance"] = identity ? nlohmann::json(*identity) : nlohmann::json(nullptr);
+        j["ground_truth_category"] = identity ? category_of[*identity] : std::string();
+        j["is_target"] = identity && targets.count(*identity) > 0;
+      }
+      decisions.push_back(std::move(j));
+    }
+    if (!result.success) {
+      evidence.crashed = result.crashed;
+      evidence.called_stop = result.record.called_stop;
+      evidence.targets = targets;
+      evidence.seen_now = body.seen_this_subtask();
+      evidence.seen_before = seen_before;
+      evidence.reached_before = reached_before;
+      if (result.record.called_stop && !outcome.decisions.empty() && !evidence.decided_instances.empty() &&
+          outcome.decisions.back().goal_kind == "object") {
+        evidence.final_instance = evidence.decided_instances.back();
+      }
+      evidence.category_of = category_of;
+      evidence.target_category = result.category;
+      evidence.stop_distance_m = result.record.stop_distance_m;
+      const FailureCause cause = classify_failure(evidence);
+      result.error_category = cause.category;
+      if (!result.crashed) result.failure_reason = cause.reason;
+    } else {
+      reached_before.insert(targets.begin(), targets.end());
+    }
+    for (std::uint32_t id : body.seen_this_subtask()) seen_before.insert(id);
+    result.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    run.trace.push_back({{"index", t},
+                         {"category", result.category},
+                         {"modality", std::string(dataset::to_string(result.record.modality))},
+                         {"stop_reason", outcome.stop_reason},
+                         {"targets", targets},
+                         {"decisions", decisions}});
+    run.subtasks.push_back(std::move(result));
+  }
+  return run;
+}
+
+}  // namespace stegnav::eval

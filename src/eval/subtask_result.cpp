@@ -1,0 +1,141 @@
+#include "stegnav/eval/subtask_result.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "stegnav/core/error.hpp"
+#include "stegnav/core/json_fields.hpp"
+
+namespace stegnav::eval {
+namespace {
+
+struct CategoryName {
+  ErrorCategory category;
+  const char* key;
+  const char* label;  // as the paper's error-analysis section names it
+};
+constexpr CategoryName kNames[] = {
+    {ErrorCategory::none, "none", "No failure"},
+    {ErrorCategory::inefficient_exploration, "inefficient_exploration", "Inefficient exploration"},
+    {ErrorCategory::memory_recall_failure, "memory_recall_failure", "Memory recall failure"},
+    {ErrorCategory::target_grounding_failure, "target_grounding_failure", "Target grounding failure"},
+    {ErrorCategory::execution_or_stopping_failure, "execution_or_stopping_failure", "Execution or stopping failure"},
+    {ErrorCategory::same_category_instance_confusion, "same_category_instance_confusion",
+     "Same-category instance confusion"},
+};
+
+const CategoryName& name_of(ErrorCategory category) {
+  for (const CategoryName& name : kNames) {
+    if (name.category == category) return name;
+  }
+  STEGNAV_CHECK(false, "unknown error category");
+  return kNames[0];
+}
+
+// Reads a key that every line must have.
+template <typename T>
+T need(JsonFields& fields, const char* key) {
+  if (!fields.has(key)) throw Error(cat(fields.where(key), ": missing"));
+  T value{};
+  fields.read(key, &value);
+  return value;
+}
+
+}  // namespace
+
+std::string_view to_string(ErrorCategory category) { return name_of(category).key; }
+
+std::optional<ErrorCategory> parse_error_category(std::string_view name) {
+  for (const CategoryName& entry : kNames) {
+    if (name == entry.key) return entry.category;
+  }
+  return std::nullopt;
+}
+
+std::string_view display_name(ErrorCategory category) { return name_of(category).label; }
+
+nlohmann::json to_json(const SubtaskResult& result) {
+  const dataset::SubtaskRecord& r = result.record;
+  nlohmann::json stop = nullptr;  // JSON has no infinity: an unreachable stop is null
+  if (std::isfinite(r.stop_distance_m)) stop = r.stop_distance_m;
+  return {{"scene", r.scene_id},
+          {"episode", r.episode_id.str()},
+          {"index", r.subtask_index},
+          {"modality", std::string(dataset::to_string(r.modality))},
+          {"category", result.category},
+          {"success", result.success},
+          {"spl", result.spl},
+          {"d0", r.d0_m},
+          {"path_length", r.path_length_m},
+          {"stop_distance", stop},
+          {"actions", r.steps},
+          {"steps", result.high_level_steps},
+          {"called_stop", r.called_stop},
+          {"vlm_calls", result.vlm_calls},
+          {"prompt_tokens", result.prompt_tokens},
+          {"completion_tokens", result.completion_tokens},
+          {"tokens", result.tokens()},
+          {"vlm_retries", result.vlm_retries},
+          {"vlm_fallbacks", result.vlm_fallbacks},
+          {"wall_seconds", result.wall_seconds},
+          {"error_category", std::string(to_string(result.error_category))},
+          {"failure_reason", result.failure_reason},
+          {"crashed", result.crashed}};
+}
+
+SubtaskResult subtask_result_from_json(const nlohmann::json& j) {
+  JsonFields fields(j, "subtask");
+  SubtaskResult result;
+  dataset::SubtaskRecord& r = result.record;
+  r.scene_id = need<std::string>(fields, "scene");
+  r.episode_id = dataset::EpisodeId(need<std::string>(fields, "episode"));
+  r.subtask_index = need<int>(fields, "index");
+  if (r.subtask_index < 0) throw Error(cat(fields.where("index"), " = ", r.subtask_index, ": must be >= 0"));
+  const std::string modality = need<std::string>(fields, "modality");
+  const std::optional<dataset::Modality> parsed_modality = dataset::parse_modality(modality);
+  if (!parsed_modality) {
+    throw Error(cat(fields.where("modality"), " = \"", modality, "\": must be object, description or image"));
+  }
+  r.modality = *parsed_modality;
+  result.category = need<std::string>(fields, "category");
+  result.success = need<bool>(fields, "success");
+  result.spl = need<double>(fields, "spl");
+  if (!(result.spl >= 0.0 && result.spl <= 1.0)) {
+    throw Error(cat(fields.where("spl"), " = ", result.spl, ": must be in [0, 1]"));
+  }
+  r.d0_m = need<double>(fields, "d0");
+  if (!(r.d0_m > 0.0)) throw Error(cat(fields.where("d0"), " = ", r.d0_m, ": must be > 0 (metres)"));
+  r.path_length_m = need<double>(fields, "path_length");
+  if (!fields.has("stop_distance")) throw Error(cat(fields.where("stop_distance"), ": missing"));
+  r.stop_distance_m = std::numeric_limits<double>::infinity();
+  nlohmann::json stop;
+  fields.read("stop_distance", &stop);
+  if (!stop.is_null()) {
+    if (!stop.is_number()) throw Error(cat(fields.where("stop_distance"), ": expected a number or null, got ", stop.dump()));
+    r.stop_distance_m = stop.get<double>();
+  }
+  r.steps = need<int>(fields, "actions");
+  result.high_level_steps = need<int>(fields, "steps");
+  r.called_stop = need<bool>(fields, "called_stop");
+  result.vlm_calls = need<int>(fields, "vlm_calls");
+  result.prompt_tokens = need<long long>(fields, "prompt_tokens");
+  result.completion_tokens = need<long long>(fields, "completion_tokens");
+  const long long tokens = need<long long>(fields, "tokens");
+  if (tokens != result.tokens()) {
+    throw Error(cat(fields.where("tokens"), " = ", tokens, ": must equal prompt_tokens + completion_tokens (",
+                    result.tokens(), ")"));
+  }
+  result.vlm_retries = need<int>(fields, "vlm_retries");
+  result.vlm_fallbacks = need<int>(fields, "vlm_fallbacks");
+  result.wall_seconds = need<double>(fields, "wall_seconds");
+  const std::string category = need<std::string>(fields, "error_category");
+  const std::optional<ErrorCategory> parsed_category = parse_error_category(category);
+  if (!parsed_category) throw Error(cat(fields.where("error_category"), " = \"", category, "\": unknown category"));
+  result.error_category = *parsed_category;
+  result.failure_reason = need<std::string>(fields, "failure_reason");
+  result.crashed = need<bool>(fields, "crashed");
+  fields.finish();
+  return result;
+}
+
+}  // namespace stegnav::eval

@@ -1,0 +1,58 @@
+#include "stegnav/mapping/scene_graph.hpp"
+
+namespace stegnav::mapping {
+
+void SceneGraphConfig::validate(const std::string& where) const {
+  const auto require = [&](bool ok, const char* field, double value, const char* requirement) {
+    if (!ok) throw Error(cat(where, ": ", field, " = ", value, ": must be ", requirement));
+  };
+  const auto unit = [](float v) { return v >= 0.0f && v <= 1.0f; };
+  projection.validate(cat(where, ": projection"));
+  require(unit(min_confidence), "min_confidence", min_confidence, "in [0, 1]");
+  require(min_points >= 1, "min_points", min_points, ">= 1");
+  require(association_radius_m > 0.0f, "association_radius_m", association_radius_m, "> 0");
+  require(box_margin_m >= 0.0f, "box_margin_m", box_margin_m, ">= 0");
+  require(unit(min_overlap), "min_overlap", min_overlap, "in [0, 1]");
+  require(unit(appearance_weight), "appearance_weight", appearance_weight, "in [0, 1]");
+  require(unit(min_score), "min_score", min_score, "in [0, 1]");
+  require(cross_category_min_iou >= 0.0f, "cross_category_min_iou", cross_category_min_iou, ">= 0");
+  require(merge_every_steps >= 0, "merge_every_steps", merge_every_steps, ">= 0");
+  require(unit(merge_min_overlap), "merge_min_overlap", merge_min_overlap, "in [0, 1]");
+  require(unit(merge_min_similarity), "merge_min_similarity", merge_min_similarity, "in [0, 1]");
+  require(edge_radius_m > 0.0f, "edge_radius_m", edge_radius_m, "> 0");
+  require(unit(crop_padding), "crop_padding", crop_padding, "in [0, 1]");
+}
+
+SceneGraphConfig read_scene_graph_config(JsonFields fields) {
+  SceneGraphConfig c;
+  JsonFields projection = fields.object("projection");
+  projection.read("stride_px", &c.projection.stride_px);
+  projection.read("min_depth_m", &c.projection.min_depth_m);
+  projection.read("max_depth_m", &c.projection.max_depth_m);
+  projection.read("depth_window_m", &c.projection.depth_window_m);
+  projection.read("box_quantile", &c.projection.box_quantile);
+  projection.finish();
+  fields.read("min_confidence", &c.min_confidence);
+  fields.read("min_points", &c.min_points);
+  fields.read("association_radius_m", &c.association_radius_m);
+  fields.read("box_margin_m", &c.box_margin_m);
+  fields.read("min_overlap", &c.min_overlap);
+  fields.read("appearance_weight", &c.appearance_weight);
+  fields.read("min_score", &c.min_score);
+  fields.read("cross_category_min_iou", &c.cross_category_min_iou);
+  fields.read("merge_every_steps", &c.merge_every_steps);
+  fields.read("merge_min_overlap", &c.merge_min_overlap);
+  fields.read("merge_min_similarity", &c.merge_min_similarity);
+  fields.read("edge_radius_m", &c.edge_radius_m);
+  fields.read("crop_padding", &c.crop_padding);
+  fields.finish();
+  c.validate(fields.section());
+  return c;
+}
+
+SceneGraphConfig read_scene_graph_config_file(const std::string& path) {
+  const nlohmann::json file = read_json_file(path);
+  return read_scene_graph_config(JsonFields(file, path));
+}
+
+}  // namespace stegnav::mapping

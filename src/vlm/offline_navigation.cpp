@@ -1,0 +1,213 @@
+// Prompt 3, navigation over the serialised event graph: a target object when
+// one qualifies, else an earlier image that shows the target, else the best
+// frontier.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "vlm/offline_graph.hpp"
+#include "vlm/offline_image.hpp"
+#include "vlm/offline_rules.hpp"
+#include "vlm/reply_text.hpp"
+
+namespace stegnav::vlm::offline {
+namespace {
+
+double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+
+// What the navigation rules know of the query.
+struct Goal {
+  std::string target;
+  Modality modality = Modality::object;
+  DescriptionFacts facts;
+  const RgbImage* reference = nullptr;
+  std::optional<Feature> reference_feature;
+};
+
+Goal read_goal(const PromptText& prompt, const EventGraph& graph, const Context& context) {
+  Goal goal;
+  std::string question;
+  for (size_t i = 0; i < prompt.lines.size(); ++i) {
+    if (const auto q = after(prompt.lines[i], "Question:")) {
+      question = *q;
+      goal.reference = prompt.image_after(i);
+      break;
+    }
+  }
+  std::set<std::string> categories = context.categories();
+  for (const GraphObject& o : graph.objects) categories.insert(o.category);
+  const QuestionFacts facts = read_question(question, categories);
+  goal.target = graph.target.empty() ? facts.category : graph.target;
+  goal.modality = facts.modality;
+  if (graph.modality == "object") goal.modality = Modality::object;
+  if (graph.modality == "image") goal.modality = Modality::image;
+  if (graph.modality == "description" || graph.modality == "language") goal.modality = Modality::description;
+  goal.facts = read_description(facts.description, context.priors.colour_names());
+  if (goal.reference != nullptr) goal.reference_feature = appearance(*goal.reference);
+  return goal;
+}
+
+std::string modality_name(Modality m) {
+  switch (m) {
+    case Modality::object: return "object";
+    case Modality::description: return "description";
+    case Modality::image: return "image";
+  }
+  return "object";
+}
+
+// The relevance of a target-category object before the category factor, and how it was judged.
+double object_relevance(const GraphObject& o, const EventGraph& graph, const Goal& goal, const Context& context,
+                        std::string* how) {
+  const OfflineNavigationWeights& w = context.config.navigation;
+  if (goal.modality == Modality::object) {
+    *how = "category match";
+    return 1.0;
+  }
+  if (o.relevance) {
+    *how = cat("relevance ", fixed2(*o.relevance));
+    return *o.relevance;
+  }
+  const Evidence* evidence = o.image ? graph.evidence_at(*o.image) : nullptr;
+  const RgbImage* view = evidence != nullptr ? evidence->image : nullptr;
+  if (goal.modality == Modality::image && goal.reference_feature && view != nullptr) {
+    const double sim = similarity(*goal.reference_feature, appearance(*view));
+    const OfflineGroundingWeights& g = context.config.grounding;
+    *how = cat("image similarity ", fixed2(sim));
+    return sigmoid(g.sharpness * (sim - g.midpoint));
+  }
+  if (goal.modality == Modality::description && !goal.facts.empty()) {
+    InstanceEvidence instance{o.category, o.room, {}, view};
+    for (const GraphRelation& r : graph.relations) {
+      if (r.a.first == o.id) instance.near.push_back(r.b.second);
+      if (r.b.first == o.id) instance.near.push_back(r.a.second);
+    }
+    std::string words;
+    const double m = description_match(goal.facts, goal.target, instance, context, &words);
+    *how = words;
+    return m;
+  }
+  *how = "no instance evidence";
+  return w.unknown_relevance;
+}
+
+struct Pick {
+  std::string first_line;
+  std::string reason;
+  double score = -std::numeric_limits<double>::infinity();
+};
+
+std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const Context& context, bool qualify) {
+  const OfflineNavigationWeights& w = context.config.navigation;
+  std::set<int> revisited;
+  for (const GraphEvent& e : graph.events) {
+    if (e.target == "object" && !e.outcome.empty()) revisited.insert(e.target_id);
+  }
+  std::set<int> anchored;
+  for (const GraphAnchor& a : graph.anchors) {
+    const bool compatible = goal.modality == Modality::object || a.modality == modality_name(goal.modality);
+    if (a.category == goal.target && a.node && compatible) anchored.insert(*a.node);
+  }
+  std::optional<Pick> best;
+  for (const GraphObject& o : graph.objects) {
+    const double match = context.match(goal.target, o.category, w.look_alike_factor);
+    if (match <= 0.0 || o.reachable == std::optional<bool>(false)) continue;
+    std::string how;
+    double relevance = match * object_relevance(o, graph, goal, context, &how);
+    if (revisited.count(o.id) > 0) relevance -= w.revisit_penalty;
+    const bool anchor = anchored.count(o.id) > 0;
+    if (anchor) relevance += w.anchor_bonus;
+    if (qualify && relevance < w.relevance_threshold) continue;
+    const double cost = o.path_cost_m.value_or(0.0);
+    const double score = relevance - w.object_cost_per_m * cost + context.jitter(cat("object ", o.id));
+    if (best && score <= best->score) continue;
+    std::string reason = cat(o.category, " object ", o.id, ": ", how);
+    if (o.path_cost_m) reason += cat(", path ", fixed2(*o.path_cost_m), " m");
+    if (anchor) reason += ", as a historical anchor";
+    if (revisited.count(o.id) > 0) reason += ", visited before";
+    best = Pick{cat("Object ", o.id), reason, score};
+  }
+  return best;
+}
+
+// An earlier view that shows the target when no object node of its category exists.
+std::optional<Pick> pick_image(const EventGraph& graph, const Goal& goal, const Context& context) {
+  const bool represented = std::any_of(graph.objects.begin(), graph.objects.end(),
+                                       [&](const GraphObject& o) { return o.category == goal.target; });
+  if (represented || goal.target.empty()) return std::nullopt;
+  std::optional<Pick> best;
+  for (const Evidence& e : graph.evidence) {
+    if (e.caption.rfind("step", 0) != 0) continue;
+    double score = 0.0;
+    std::string reason;
+    if (e.caption.find(goal.target) != std::string::npos) {
+      score = 1.0;
+      reason = cat("image ", e.index, " is captioned with the ", goal.target);
+    } else if (goal.modality == Modality::image && goal.reference_feature && e.image != nullptr) {
+      score = similarity(*goal.reference_feature, appearance(*e.image));
+      if (score < context.config.navigation.image_threshold) continue;
+      reason = cat("image ", e.index, " resembles the reference (similarity ", fixed2(score), ")");
+    } else {
+      continue;
+    }
+    if (!best || score > best->score) best = Pick{cat("Image ", e.index, ", ", goal.target), reason, score};
+  }
+  return best;
+}
+
+std::optional<Pick> pick_frontier(const EventGraph& graph, const Goal& goal, const Context& context) {
+  const OfflineNavigationWeights& w = context.config.navigation;
+  std::set<int> recent;
+  for (const GraphEvent& e : graph.events) {
+    if (e.target == "frontier" &&
+        (e.outcome.find("reached") != std::string::npos || e.outcome.find("explored") != std::string::npos)) {
+      recent.insert(e.target_id);
+    }
+  }
+  const bool any_reachable = std::any_of(graph.frontiers.begin(), graph.frontiers.end(),
+                                         [](const GraphFrontier& f) { return f.reachable != false; });
+  std::optional<Pick> best;
+  for (const GraphFrontier& f : graph.frontiers) {
+    if (any_reachable && f.reachable == std::optional<bool>(false)) continue;
+    const double gain = f.gain_m2 ? *f.gain_m2 / (*f.gain_m2 + w.gain_half_m2) : 0.5;
+    double link = 0.0;
+    std::string linked;
+    for (const IdCategory& a : f.anchors) {
+      const double l = std::max(context.match(goal.target, a.second, 0.6),
+                                context.priors.co_occurs(goal.target, a.second));
+      if (l > link) {
+        link = l;
+        linked = a.second;
+      }
+    }
+    double score = gain - w.frontier_cost_per_m * f.path_cost_m.value_or(0.0) + w.semantic * link;
+    if (f.visited) score -= w.visited_penalty;
+    if (recent.count(f.id) > 0) score -= w.recent_penalty;
+    score += context.jitter(cat("frontier ", f.id));
+    if (best && score <= best->score) continue;
+    std::string reason = cat("explore frontier ", f.id);
+    if (f.gain_m2) reason += cat(": gain ", fixed2(*f.gain_m2), " m2");
+    if (f.path_cost_m) reason += cat(" at ", fixed2(*f.path_cost_m), " m");
+    if (link > 0.0) reason += cat(", near ", linked);
+    if (f.visited || recent.count(f.id) > 0) reason += ", visited before";
+    best = Pick{cat("Frontier ", f.id), reason, score};
+  }
+  return best;
+}
+
+}  // namespace
+
+std::string answer_navigation(const PromptText& prompt, const Context& context) {
+  const EventGraph graph = read_event_graph(prompt);
+  const Goal goal = read_goal(prompt, graph, context);
+  std::optional<Pick> pick = pick_object(graph, goal, context, true);
+  if (!pick) pick = pick_image(graph, goal, context);
+  if (!pick) pick = pick_frontier(graph, goal, context);
+  // nothing to explore: the most plausible object, however weak
+  if (!pick) pick = pick_object(graph, goal, context, false);
+  if (!pick) return "No navigation goal is available in the event graph.";
+  return cat(pick->first_line, "\n", pick->reason, "\n");
+}
+
+}  // namespace stegnav::vlm::offline

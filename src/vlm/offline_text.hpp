@@ -1,0 +1,62 @@
+#pragma once
+// Text helpers of the offline reasoner (private to src/vlm): field splitting
+// of the serialised lines, category and room spelling, and the facts of a
+// question or a description.
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace stegnav::vlm::offline {
+
+// Lower case, trimmed, spaces as '_' (the dataset's spelling: kitchen_counter).
+std::string normal_category(std::string_view text);
+// Lower case, trimmed, '_' as a space (room_categories.json: "living room").
+std::string normal_room(std::string_view text);
+// True for a room we cannot compare: "", "unknown", "room <k>".
+bool unknown_room(const std::string& normal);
+
+// Splits at ',' outside (), [] and "" and trims the pieces.
+std::vector<std::string> split_fields(std::string_view text);
+// The rest of `text` after `prefix` (exact, at the start), trimmed.
+std::optional<std::string> after(std::string_view text, std::string_view prefix);
+// The leading integer of `text` ("12: chair" -> 12), the rest trimmed into *rest.
+std::optional<int> leading_id(std::string_view text, std::string* rest);
+// The first number in `text` ("path cost 3.40 m" after the key -> 3.40).
+std::optional<double> first_number(std::string_view text);
+// "(1.20, -3.10)" -> {1.20, -3.10}.
+std::vector<double> numbers_in_parentheses(std::string_view text);
+// "[12 chair, 7 bed]" -> {{12, "chair"}, {7, "bed"}}; "[7, 15]" -> ids with "".
+std::vector<std::pair<int, std::string>> id_list(std::string_view text);
+
+enum class Modality { object, description, image };
+
+// What a question asks: "Can you find the chair?", "... exactly described
+// as: \"...\"?", "... shown in the reference image?" (also "Find the chair.").
+struct QuestionFacts {
+  std::string category;     // normal_category spelling, "" when none is named
+  Modality modality = Modality::object;
+  std::string description;  // the quoted description (or the whole text), description queries
+};
+// `categories` helps when the question names its category only inside a description.
+QuestionFacts read_question(std::string_view question, const std::set<std::string>& categories);
+
+// The facts of a description ("the red chair in the bedroom, on the rug,
+// next to the bed and the lamp"); empty strings when absent.
+struct DescriptionFacts {
+  std::string colour;                // a word of the colour vocabulary
+  std::string room;                  // normal_room spelling
+  std::string support;               // category it stands on ("" for floor / wall)
+  std::vector<std::string> next_to;  // neighbour categories, normal_category spelling
+  bool empty() const { return colour.empty() && room.empty() && support.empty() && next_to.empty(); }
+  bool operator==(const DescriptionFacts& o) const {
+    return colour == o.colour && room == o.room && support == o.support && next_to == o.next_to;
+  }
+};
+DescriptionFacts read_description(std::string_view text, const std::set<std::string>& colours);
+
+// Two decimals, as the prompts write numbers.
+std::string fixed2(double value);
+
+}  // namespace stegnav::vlm::offline

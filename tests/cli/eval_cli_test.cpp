@@ -1,0 +1,139 @@
+// `stegnav eval` end to end, as a user runs it from the source tree: a
+// generated house, one GOAT episode, STEGNav with the offline reasoner.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace stegnav::test {
+namespace {
+
+// runs the binary from the source tree (configs/ is found there)
+CommandResult stegnav_in_source(const std::string& arguments) {
+  return run_command("cd " + shell_quote(source_dir()) + " && " + shell_quote(stegnav_binary()) + " " + arguments);
+}
+
+std::vector<nlohmann::json> jsonl(const std::string& path) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
+  }
+  return lines;
+}
+
+// one house and one episode, made once for the tests of this file
+const std::string& split_root() {
+  static TempDir dir("stegnav-eval-cli");
+  static bool made = false;
+  if (!made) {
+    const std::string root = dir.root();
+    CommandResult scenes = stegnav_in_source("gen-scenes --out " + shell_quote(root) +
+                                             " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
+    INFO(scenes.stderr_text);
+    REQUIRE(scenes.exit_code == 0);
+    CommandResult episodes = stegnav_in_source("gen-episodes --scenes " + shell_quote(root + "/scenes/val") +
+                                               " --out " + shell_quote(root + "/episodes") +
+                                               " --kind goat --episodes-per-scene 1 --seed 3");
+    INFO(episodes.stderr_text);
+    REQUIRE(episodes.exit_code == 0);
+    made = true;
+  }
+  return dir.root();
+}
+
+std::string eval_command(const std::string& out, const std::string& extra = "") {
+  const std::string root = split_root();
+  return "eval --config configs/default.json --scenes " + shell_quote(root + "/scenes") + " --episodes " +
+         shell_quote(root + "/episodes") + " --out " + shell_quote(out) + " --threads 1 " + extra;
+}
+
+}  // namespace
+
+TEST_CASE("eval cli: a STEGNav run writes the result files the issue lists", "[cli]") {
+  TempDir out_dir("stegnav-eval-out");
+  const std::string out = out_dir.root() + "/run";
+  const CommandResult run = stegnav_in_source(eval_command(out, "--max-episodes 1"));
+  INFO(run.stderr_text);
+  REQUIRE(run.exit_code == 0);
+  CHECK(run.stdout_text.find("SR ") != std::string::npos);
+
+  const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(out + "/manifest.json"));
+  for (const char* key : {"config", "seeds", "git_revision", "version", "vlm", "protocol", "profile", "host",
+                          "start_time", "prompt_hashes"}) {
+    CHECK(manifest.contains(key));
+  }
+  CHECK(manifest.at("vlm").at("backend") == "offline");
+  CHECK(manifest.at("profile") == "default");
+  CHECK(manifest.at("prompt_hashes").size() == 6);
+
+  const std::vector<nlohmann::json> subtasks = jsonl(out + "/subtasks.jsonl");
+  REQUIRE(!subtasks.empty());
+  const std::set<std::string> required = {"scene", "episode", "index", "modality", "category", "success", "spl",
+                                          "d0", "path_length", "actions", "steps", "vlm_calls", "tokens",
+                                          "error_category", "failure_reason"};
+  int successes = 0;
+  for (const nlohmann::json& s : subtasks) {
+    for (const std::string& key : required) CHECK(s.contains(key));
+    CHECK(s.at("actions").get<int>() <= 500);
+    CHECK(s.at("vlm_calls").get<int>() > 0);  // STEGNav asked its VLM
+    successes += s.at("success").get<bool>();
+    if (!s.at("success").get<bool>()) CHECK(s.at("error_category") != "none");
+  }
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  CHECK(summary.at("subtasks") == subtasks.size());
+  CHECK(summary.at("success_rate").get<double>() == Approx(double(successes) / subtasks.size()));
+  CHECK(summary.at("spl").get<double>() >= 0.0);
+  CHECK(summary.at("spl").get<double>() <= summary.at("success_rate").get<double>() + 1e-9);
+  CHECK(jsonl(out + "/episodes.jsonl").size() == 1);
+  CHECK(std::filesystem::exists(out + "/traces"));
+  CHECK(!std::filesystem::is_empty(out + "/traces"));
+
+  // a resume of a finished run changes nothing
+  const CommandResult again = stegnav_in_source(eval_command(out, "--max-episodes 1 --resume"));
+  INFO(again.stderr_text);
+  REQUIRE(again.exit_code == 0);
+  CHECK(jsonl(out + "/subtasks.jsonl").size() == subtasks.size());
+  nlohmann::json resumed = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  resumed.erase("wall_seconds");
+  resumed.erase("timing");
+  nlohmann::json first = summary;
+  first.erase("wall_seconds");
+  first.erase("timing");
+  CHECK(resumed == first);
+
+  // a second run into the same folder without --resume is refused
+  const CommandResult refused = stegnav_in_source(eval_command(out, "--max-episodes 1"));
+  CHECK(refused.exit_code == 1);
+}
+
+TEST_CASE("eval cli: bad options give one clear line and exit 1", "[cli]") {
+  TempDir out_dir("stegnav-eval-bad");
+  const CommandResult ablation = stegnav_in_source(eval_command(out_dir.root() + "/a", "--ablation everything"));
+  CHECK(ablation.exit_code == 1);
+  CHECK(ablation.stderr_text.find("unknown ablation 'everything'") != std::string::npos);
+  const CommandResult scenes = stegnav_in_source("eval --scenes /nonexistent --episodes /nonexistent --out " +
+                                                 shell_quote(out_dir.root() + "/b"));
+  CHECK(scenes.exit_code == 1);
+  CHECK(scenes.stderr_text.find("/nonexistent") != std::string::npos);
+}
+
+TEST_CASE("eval cli: the frontier baseline runs without a VLM", "[cli]") {
+  TempDir out_dir("stegnav-eval-frontier");
+  const std::string out = out_dir.root() + "/run";
+  const CommandResult run = stegnav_in_source(eval_command(out, "--max-episodes 1 --agent frontier"));
+  INFO(run.stderr_text);
+  REQUIRE(run.exit_code == 0);
+  for (const nlohmann::json& s : jsonl(out + "/subtasks.jsonl")) CHECK(s.at("vlm_calls") == 0);
+  const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(out + "/manifest.json"));
+  CHECK(manifest.at("agent") == "frontier");
+}
+}  // namespace stegnav::test

@@ -1,0 +1,44 @@
+#include <catch2/catch.hpp>
+
+#include "stegnav/eval/table_format.hpp"
+
+namespace stegnav::test {
+
+namespace {
+
+eval::Table small_table() {
+  eval::Table t;
+  t.name = "t";
+  t.title = "Title";
+  t.caption = "runs 50% done_here";
+  t.groups = {{"", 1}, {"Scores", 2}};
+  t.columns = {"Name", "SR", "SPL"};
+  t.rows = {{eval::Cell::of("a, b | c_d"), eval::Cell::of("12.5"), eval::Cell::mark(true)},
+            {eval::Cell::of("e \"f\""), eval::Cell::of("0.0"), eval::Cell::mark(false)}};
+  t.rules_before = {1};
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("table format: percent has one decimal", "[eval]") {
+  CHECK(eval::percent(0.663) == "66.3");
+  CHECK(eval::percent(2.0 / 3) == "66.7");
+  CHECK(eval::percent(0.0) == "0.0");
+  CHECK(eval::percent(1.0) == "100.0");
+}
+
+TEST_CASE("table format: CSV quotes, Markdown escapes pipes, LaTeX escapes specials", "[eval]") {
+  const eval::Table t = small_table();
+  CHECK(eval::to_csv(t) == "# Title: runs 50% done_here\nName,Scores SR,Scores SPL\n\"a, b | c_d\",12.5,yes\n\"e \"\"f\"\"\",0.0,no\n");
+  CHECK(eval::to_markdown(t) ==
+        "**Title.** runs 50% done_here\n\n| Name | Scores SR | Scores SPL |\n| --- | ---: | ---: |\n"
+        "| a, b \\| c_d | 12.5 | ✓ |\n| e \"f\" | 0.0 | ✗ |\n");
+  const std::string tex = eval::to_latex(t);
+  CHECK_THAT(tex, Catch::Contains("\\caption{Title. runs 50\\% done\\_here}"));
+  CHECK_THAT(tex, Catch::Contains("\\begin{tabular}{lcc}\n\\toprule\n & \\multicolumn{2}{c}{\\textbf{Scores}} \\\\\n"
+                                  "\\cmidrule(lr){2-3}\nName & SR & SPL \\\\\n\\midrule\n"
+                                  "a, b | c\\_d & 12.5 & \\cmark \\\\\n\\midrule\ne \"f\" & 0.0 & \\xmark \\\\\n\\bottomrule"));
+}
+
+}  // namespace stegnav::test
