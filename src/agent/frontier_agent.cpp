@@ -31,6 +31,7 @@ SubtaskOutcome FrontierAgent::run_subtask(const Query& query, Embodiment& body) 
     const Observation obs = body.look_around(config_.views_per_step, config_.view_spacing_deg);
     world_->integrate_look_around(obs, episode_step_++);
     world_->refresh(obs.pose);
+    last_pose_ = obs.pose;
     ++step;
     DecisionRecord record;
     record.step = step;

@@ -29,6 +29,7 @@ void StegnavAgent::look_around(Embodiment& body) {
   const Observation obs = body.look_around(config_.views_per_step, config_.view_spacing_deg);
   world_->integrate_look_around(obs, episode_step_++);
   pose_ = obs.pose;
+  last_pose_ = pose_;
   world_->refresh(pose_);
 }
 

@@ -1,7 +1,11 @@
 #include "stegnav/agent/world_model.hpp"
 
+#include "stegnav/core/error.hpp"
+
 #include <algorithm>
 #include <cmath>
+
+#include "stegnav/mapping/map_picture.hpp"
 
 namespace stegnav::agent {
 namespace {
@@ -57,6 +61,20 @@ void WorldModel::refresh(const BodyPose& pose) {
     mapping::label_rooms(scene_graph_.nodes(), priors_, &rooms_);
     scene_graph_.assign_rooms(rooms_);
   }
+}
+
+RgbImage WorldModel::picture(const std::vector<Vec3f>& trajectory_m, const std::optional<Vec3f>& target_m,
+                             const BodyPose& pose) const {
+  mapping::MapPictureContent content;
+  content.frontiers = frontiers_;
+  for (const mapping::ObjectNode& node : scene_graph_.nodes()) {
+    if (node.observations < config_.min_node_observations) continue;
+    content.labels.push_back(mapping::MapLabel{node.center(), cat(mapping::to_int(node.id), " ", node.category)});
+  }
+  content.trajectory_m = trajectory_m;
+  content.agent = pose;
+  content.target_m = target_m;
+  return mapping::draw_map_picture(grid_, content);
 }
 
 std::string WorldModel::room_label_at(const Vec3f& p_m) const {

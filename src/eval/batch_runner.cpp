@@ -12,6 +12,7 @@
 #include "stegnav/agent/prompt_template.hpp"
 #include "stegnav/agent/stegnav_agent.hpp"
 #include "stegnav/core/error.hpp"
+#include "stegnav/core/image_io.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/core/log.hpp"
 #include "stegnav/core/room_priors.hpp"
@@ -197,12 +198,14 @@ RunSummary run_evaluation(const EvalOptions& options) {
       std::vector<SubtaskResult> results;
       std::string error;
       nlohmann::json trace;
+      std::vector<RgbImage> maps;
       try {
         const std::shared_ptr<const SceneResources> scene = scene_for(job.mesh_path);
         EpisodeInput input{job.file.get(), &e, job.episode_dir, job.index};
         EpisodeRun run = run_goat_episode(*scene, input, *agent, client.get(), settings);
         results = std::move(run.subtasks);
         trace = std::move(run.trace);
+        maps = std::move(run.maps);
       } catch (const std::exception& ex) {
         error = ex.what();
         results = crashed_subtasks(e, error);
@@ -218,6 +221,13 @@ RunSummary run_evaluation(const EvalOptions& options) {
         if (options.write_traces && !trace.is_null()) {
           write_json_file((fs::path(options.out_dir) / "traces" / trace_name(e)).string(),
                           {{"scene", e.scene_id}, {"episode", e.episode_id.str()}, {"subtasks", trace}});
+          const std::string stem = trace_name(e).substr(0, trace_name(e).size() - 5);
+          for (size_t m = 0; m < maps.size(); ++m) {
+            if (!maps[m].empty()) {
+              write_rgb_png((fs::path(options.out_dir) / "traces" / (stem + "_map" + std::to_string(m) + ".png")).string(),
+                        maps[m]);
+            }
+          }
         }
       } catch (const Error& ex) {
         std::lock_guard<std::mutex> lock(error_mutex);

@@ -203,6 +203,13 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
     for (std::uint32_t id : body.seen_this_subtask()) seen_before.insert(id);
     result.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    {
+      std::vector<Vec3f> walked;
+      std::optional<Vec3f> target;
+      for (const agent::DecisionRecord& d : outcome.decisions) walked.insert(walked.end(), d.path.begin(), d.path.end());
+      if (!instances.empty()) target = instances.front()->position_m;
+      run.maps.push_back(agent.map_picture(walked, target));
+    }
     run.trace.push_back({{"index", t},
                          {"category", result.category},
                          {"modality", std::string(dataset::to_string(result.record.modality))},

@@ -96,6 +96,12 @@ TEST_CASE("eval cli: a STEGNav run writes the result files the issue lists", "[c
   CHECK(jsonl(out + "/episodes.jsonl").size() == 1);
   CHECK(std::filesystem::exists(out + "/traces"));
   CHECK(!std::filesystem::is_empty(out + "/traces"));
+  // the agent's bird's-eye map of each subtask, beside its trace
+  int maps = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out + "/traces")) {
+    maps += entry.path().extension() == ".png";
+  }
+  CHECK(maps == static_cast<int>(subtasks.size()));
 
   // a resume of a finished run changes nothing
   const CommandResult again = stegnav_in_source(eval_command(out, "--max-episodes 1 --resume"));

@@ -18,6 +18,9 @@ class FrontierAgent : public NavigationAgent {
   std::string name() const override { return "frontier"; }
   void begin_episode(const EpisodeContext& context) override;
   SubtaskOutcome run_subtask(const Query& query, Embodiment& body) override;
+  RgbImage map_picture(const std::vector<Vec3f>& trajectory_m, const std::optional<Vec3f>& target_m) const override {
+    return world_ ? world_->picture(trajectory_m, target_m, last_pose_) : RgbImage();
+  }
 
  private:
   StegnavConfig config_;
@@ -26,6 +29,7 @@ class FrontierAgent : public NavigationAgent {
   std::unique_ptr<WorldModel> world_;
   std::unique_ptr<GoalFollower> follower_;
   int episode_step_ = 0;
+  BodyPose last_pose_;
 };
 
 }  // namespace stegnav::agent

@@ -5,6 +5,7 @@
 // navigation) and forget them at begin_episode().
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,13 @@ class NavigationAgent {
   // Runs one subtask until the agent calls subtask_stop or runs out of its
   // budget (high-level steps or the embodiment's actions).
   virtual SubtaskOutcome run_subtask(const Query& query, Embodiment& body) = 0;
+  // The agent's own bird's-eye map now (occupancy, frontiers, scene-graph
+  // nodes, the given trajectory), or an empty image when it keeps none.
+  virtual RgbImage map_picture(const std::vector<Vec3f>& trajectory_m, const std::optional<Vec3f>& target_m) const {
+    (void)trajectory_m;
+    (void)target_m;
+    return RgbImage();
+  }
 };
 
 using NavigationAgentPtr = std::unique_ptr<NavigationAgent>;

@@ -52,6 +52,9 @@ class StegnavAgent : public NavigationAgent {
   std::string name() const override { return "stegnav"; }
   void begin_episode(const EpisodeContext& context) override;
   SubtaskOutcome run_subtask(const Query& query, Embodiment& body) override;
+  RgbImage map_picture(const std::vector<Vec3f>& trajectory_m, const std::optional<Vec3f>& target_m) const override {
+    return world_ ? world_->picture(trajectory_m, target_m, last_pose_) : RgbImage();
+  }
 
   const StegnavConfig& config() const { return config_; }
   const PromptSet& prompts() const { return prompts_; }
@@ -91,6 +94,7 @@ class StegnavAgent : public NavigationAgent {
   LongTermWindow long_term_;
   BodyPose pose_;
   int episode_step_ = 0;
+  BodyPose last_pose_;
   perception::AppearanceFeature reference_feature_;
   std::vector<GroundedNode> last_grounded_;
 };

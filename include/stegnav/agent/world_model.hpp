@@ -52,6 +52,10 @@ class WorldModel {
   float floor_y_m() const { return floor_y_m_; }
   bool has_plan() const { return planner_ != nullptr; }
 
+  // The bird's-eye picture of this map (mapping/map_picture.hpp).
+  RgbImage picture(const std::vector<Vec3f>& trajectory_m, const std::optional<Vec3f>& target_m,
+                   const BodyPose& pose) const;
+
   // The room label at a point ("unknown" when the map has none there).
   std::string room_label_at(const Vec3f& p_m) const;
 

@@ -54,6 +54,7 @@ struct EpisodeInput {
 struct EpisodeRun {
   std::vector<SubtaskResult> subtasks;
   nlohmann::json trace;  // per subtask: decisions (prompts, replies, goals, paths)
+  std::vector<RgbImage> maps;  // per subtask: the agent's bird's-eye map at its end (may be empty)
 };
 
 // `client` may be null for agents without a VLM. Throws stegnav::Error for
