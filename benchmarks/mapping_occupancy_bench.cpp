@@ -47,7 +47,7 @@ mapping::OccupancyGrid2D run(const Profile& p, const std::vector<Vec3f>& poses, 
   View view;
   view.camera.intrinsics = CameraIntrinsics{p.size_px, p.size_px, p.hfov_deg};
   double integrate_ms = 0.0, grid_ms = 0.0;
-  size_t frames = 0, rays = 0, updates = 0;
+  size_t frames = 0, rays = 0, updates = 0, unchanged = 0;
   for (size_t i = 0; i < poses.size(); ++i) {
     const double yaw0 = 360.0 * i / poses.size();
     for (int k = 0; k < 7; ++k) {
@@ -61,6 +61,7 @@ mapping::OccupancyGrid2D run(const Profile& p, const std::vector<Vec3f>& poses, 
       ++frames;
       rays += s.rays_cast;
       updates += s.free_updates + s.occupied_updates;
+      unchanged += s.unchanged_updates;
     }
     const double t1 = cpu_ms();
     map.mark_footprint(poses[i], 0.18f);
@@ -68,9 +69,9 @@ mapping::OccupancyGrid2D run(const Profile& p, const std::vector<Vec3f>& poses, 
     grid_ms += cpu_ms() - t1;
   }
   const mapping::OccupancyGrid2D grid = map.grid(poses.back().y());
-  std::printf("%-10s %5dpx stride %2d: integrate %6.3f ms/frame (%5zu rays, %6zu voxel updates a frame), "
+  std::printf("%-10s %5dpx stride %2d: integrate %6.3f ms/frame (%5zu rays, %6zu voxel updates a frame, %5zu unchanged), "
               "grid() %6.3f ms/look-around; map %dx%d cells, %zu leaves\n",
-              p.name, p.size_px, p.stride, integrate_ms / frames, rays / frames, updates / frames,
+              p.name, p.size_px, p.stride, integrate_ms / frames, rays / frames, updates / frames, unchanged / frames,
               grid_ms / poses.size(), grid.cols(), grid.rows(), map.leaf_count());
   return grid;
 }

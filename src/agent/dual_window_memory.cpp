@@ -45,4 +45,44 @@ const char* to_string(AnchorLink::How how) {
   return "none";
 }
 
+bool anchor_compatible(const EventAnchor& anchor, const Query& query) {
+  if (anchor.category != query.category) return false;
+  return !(query.instance_specific() && anchor.modality == QueryModality::object);
+}
+
+AnchorLink associate_anchor(const EventAnchor& anchor, const mapping::SceneGraph& graph, double accept,
+                            double reject, const IdentityVerifier& verifier) {
+  AnchorLink link;
+  if (graph.find(anchor.node) != nullptr) {
+    link.how = AnchorLink::How::exact_id;
+    link.node = anchor.node;
+    link.similarity = 1.0;
+    return link;
+  }
+  if (const auto merged = graph.merged_into(anchor.node)) {
+    link.how = AnchorLink::How::merged_id;
+    link.node = merged;
+    link.similarity = 1.0;
+    return link;
+  }
+  const mapping::ObjectNode* best = nullptr;
+  double best_rho = -1.0;
+  for (const mapping::ObjectNode& node : graph.nodes()) {
+    if (node.category != anchor.category || node.feature.empty() || anchor.terminal_feature.empty()) continue;
+    const double rho = perception::cosine_similarity(node.feature, anchor.terminal_feature);
+    if (rho > best_rho) best_rho = rho, best = &node;
+  }
+  if (best == nullptr || best_rho <= reject) return link;
+  link.similarity = best_rho;
+  const bool rooms_consistent = anchor.room.empty() || best->room.empty() || anchor.room == best->room;
+  if (best_rho >= accept && rooms_consistent) {
+    link.how = AnchorLink::How::appearance;
+    link.node = best->id;
+  } else if (verifier && verifier(anchor, *best)) {
+    link.how = AnchorLink::How::verifier;
+    link.node = best->id;
+  }
+  return link;
+}
+
 }  // namespace stegnav::agent

@@ -106,6 +106,7 @@ void StegnavAgent::trace_call(DecisionRecord* record, const vlm::VlmRequest& req
   call["kind"] = std::string(vlm::to_string(request.kind));
   std::string text;
   int images = 0;
+  nlohmann::json image_files = nlohmann::json::array();
   for (const vlm::Message& message : request.messages) {
     for (const vlm::ContentPart& part : message.parts) {
       if (part.type == vlm::ContentPart::Type::text) {
@@ -113,11 +114,13 @@ void StegnavAgent::trace_call(DecisionRecord* record, const vlm::VlmRequest& req
       } else {
         ++images;
         text += "[image " + std::to_string(images) + "]\n";
+        if (image_sink_) image_files.push_back(image_sink_(part.image));
       }
     }
   }
   call["prompt"] = text;
   call["images"] = images;
+  if (image_sink_) call["image_files"] = image_files;
   nlohmann::json reply_texts = nlohmann::json::array();
   for (const vlm::VlmReply& reply : replies) reply_texts.push_back(reply.text);
   call["replies"] = reply_texts;

@@ -156,7 +156,12 @@ bool StegnavAgent::pursue_object(const Query& query, mapping::ObjectId chosen, i
           const double d = distance_to_node_m(pose_.position_m, n);
           if (d < terminal_distance) terminal_distance = d, terminal = &n;
         }
-        const bool anchor = selected != nullptr && terminal == selected &&
+        // same-class nodes within the association radius are one instance
+        const bool same_instance =
+            terminal == selected ||
+            (terminal != nullptr && selected != nullptr &&
+             (terminal->center() - selected->center()).norm() <= config_.association_radius_m);
+        const bool anchor = selected != nullptr && same_instance &&
                             distance_to_node_m(pose_.position_m, *selected) <= config_.verify_distance_m;
         if (anchor && config_.ablation.dwm) store_anchor(query, live_id);
         body.execute(Action::subtask_stop);

@@ -169,62 +169,40 @@ std::vector<GroundedNode> StegnavAgent::ground_instances(const Query& query, Dec
 std::vector<GroundedNode> StegnavAgent::link_long_term(const Query& query, DecisionRecord* record) {
   std::vector<GroundedNode> recalled;
   const mapping::SceneGraph& graph = world_->scene_graph();
+  // the identity prompt (prompt 5): two goals, each a question and an image
+  auto same_instance = [&](const std::string& old_query, const RgbImage& old_image, const std::string& new_query,
+                           const RgbImage& new_image) {
+    PromptFields fields;
+    fields.text["OLD_QUERY"] = old_query;
+    fields.text["NEW_QUERY"] = new_query;
+    fields.images["OLD_REFERENCE_IMAGE"] = old_image;
+    fields.images["NEW_REFERENCE_IMAGE"] = new_image;
+    const vlm::VlmRequest request = prompts_.identity.fill(fields);
+    const auto asked = client_->ask(request, [](std::string_view reply) { return vlm::parse_yes_no(reply); },
+                                    [] { return false; });
+    trace_call(record, request, asked.replies, asked.value ? "Yes" : "No", asked.fell_back);
+    return asked.value;
+  };
   for (const EventAnchor& anchor : long_term_.anchors()) {
-    if (anchor.category != query.category) continue;
-    // an anchor made by a category query cannot validate an instance query
-    if (query.instance_specific() && anchor.modality == QueryModality::object) continue;
+    if (!anchor_compatible(anchor, query)) continue;
     if (query.instance_specific()) {
-      // is the current query the same instance as the anchor's? identical
-      // questions (and images) are; otherwise ask the identity verifier
-      bool same = anchor.question == query.question() &&
-                  (query.reference_image.empty() || anchor.reference_image == query.reference_image);
-      if (!same) {
-        PromptFields fields;
-        fields.text["OLD_QUERY"] = anchor.question;
-        fields.text["NEW_QUERY"] = query.question();
-        fields.images["OLD_REFERENCE_IMAGE"] = anchor.reference_image;
-        fields.images["NEW_REFERENCE_IMAGE"] = query.reference_image;
-        const vlm::VlmRequest request = prompts_.identity.fill(fields);
-        const auto asked = client_->ask(request, [](std::string_view reply) { return vlm::parse_yes_no(reply); },
-                                        [] { return false; });
-        trace_call(record, request, asked.replies, asked.value ? "Yes" : "No", asked.fell_back);
-        same = asked.value;
-      }
-      if (!same) continue;
-    }
-    // re-associate the anchor with a live node: exact id, merged id, then appearance
-    std::optional<mapping::ObjectId> live;
-    if (graph.find(anchor.node) != nullptr) {
-      live = anchor.node;
-    } else if (const auto merged = graph.merged_into(anchor.node)) {
-      live = merged;
-    } else {
-      double best = -1.0;
-      const mapping::ObjectNode* best_node = nullptr;
-      for (const mapping::ObjectNode& node : graph.nodes()) {
-        if (node.category != anchor.category || node.feature.empty() || anchor.terminal_feature.empty()) continue;
-        const double rho = perception::cosine_similarity(node.feature, anchor.terminal_feature);
-        if (rho > best) best = rho, best_node = &node;
-      }
-      const bool rooms_consistent = best_node != nullptr &&
-                                    (anchor.room.empty() || best_node->room.empty() || anchor.room == best_node->room);
-      if (best_node != nullptr && best >= config_.accept_similarity && rooms_consistent) {
-        live = best_node->id;
-      } else if (best_node != nullptr && best > config_.reject_similarity) {
-        // ambiguous: the identity verifier compares the anchor with the live node's view
-        PromptFields fields;
-        fields.text["OLD_QUERY"] = anchor.question;
-        fields.text["NEW_QUERY"] = cat("the ", best_node->category, " seen in ", room_or_unknown(*best_node));
-        fields.images["OLD_REFERENCE_IMAGE"] = anchor.terminal_crop;
-        fields.images["NEW_REFERENCE_IMAGE"] = best_node->best_crop;
-        const vlm::VlmRequest request = prompts_.identity.fill(fields);
-        const auto asked = client_->ask(request, [](std::string_view reply) { return vlm::parse_yes_no(reply); },
-                                        [] { return false; });
-        trace_call(record, request, asked.replies, asked.value ? "Yes" : "No", asked.fell_back);
-        if (asked.value) live = best_node->id;
+      // is the current query the anchor's instance? identical questions and
+      // images are; otherwise the identity verifier decides
+      const bool identical = anchor.question == query.question() &&
+                             (query.reference_image.empty() || anchor.reference_image == query.reference_image);
+      if (!identical && !same_instance(anchor.question, anchor.reference_image, query.question(), query.reference_image)) {
+        continue;
       }
     }
-    if (live) recalled.push_back(GroundedNode{*live, std::nullopt, "", false, true});
+    // ambiguous appearance: the verifier compares the anchor's terminal view with the node's
+    const IdentityVerifier verifier = [&](const EventAnchor& a, const mapping::ObjectNode& node) {
+      return same_instance(a.question, a.terminal_crop,
+                           cat("the ", node.category, " seen in ", node.room.empty() ? "unknown" : node.room),
+                           node.best_crop);
+    };
+    const AnchorLink link =
+        associate_anchor(anchor, graph, config_.accept_similarity, config_.reject_similarity, verifier);
+    if (link.node) recalled.push_back(GroundedNode{*link.node, std::nullopt, "", false, true});
   }
   return recalled;
 }

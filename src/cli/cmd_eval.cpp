@@ -29,7 +29,8 @@ options:
   --scenes DIR         folder holding the scenes (the split's scene ids resolve under it)
   --episodes DIR       the split folder (content/*.json.gz) or one episode file
   --out DIR            run folder (created; must be new unless --resume)
-  --agent NAME         stegnav (default) or frontier (no VLM)
+  --agent NAME         stegnav (default), frontier (no VLM) or oracle (ground-truth
+                       shortest paths: an upper bound, labelled as such)
   --ablation NAME      none, sg, sg+qig, sg+qig+ofg or full (default: the profile's)
   --vlm NAME           offline (default), openai, or replay (the configured backend,
                        replayed from its cache)
@@ -43,6 +44,8 @@ options:
   --first-episode-per-scene   only the first episode of each scene (the paper's ablation protocol)
   --max-episodes K     stop after K episodes (after the filters)
   --no-traces          do not write traces/
+  --trace-images       also keep every prompt image (once each, traces/images/<sha256>.png),
+                       named in the trace's calls ("image_files")
 )";
 
 constexpr const char* kSweepHelp = R"(usage: stegnav sweep --scenes DIR --episodes DIR --out DIR [options]
@@ -106,7 +109,9 @@ int run_eval(const Arguments& arguments) {
   }
   eval::EvalOptions options = read_common(&args, argv_of("eval", arguments));
   if (const auto agent = args.value("--agent")) {
-    if (*agent != "stegnav" && *agent != "frontier") throw Error(cat("--agent ", *agent, ": stegnav or frontier"));
+    if (*agent != "stegnav" && *agent != "frontier" && *agent != "oracle") {
+      throw Error(cat("--agent ", *agent, ": stegnav, frontier or oracle"));
+    }
     options.config.agent = *agent;
   }
   if (const auto ablation = args.value("--ablation")) options.config.stegnav.ablation = agent::parse_ablation(*ablation);
@@ -114,6 +119,7 @@ int run_eval(const Arguments& arguments) {
   if (const auto shard = args.value("--shard")) options.shard = eval::parse_shard(*shard);
   options.first_episode_per_scene = args.flag("--first-episode-per-scene");
   options.write_traces = !args.flag("--no-traces");
+  options.trace_images = args.flag("--trace-images");
   args.finish();
   const eval::RunSummary summary = eval::run_evaluation(options);
   print_summary(options.out_dir, summary);

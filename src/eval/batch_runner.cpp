@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "stegnav/agent/frontier_agent.hpp"
@@ -19,9 +20,11 @@
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/split_layout.hpp"
 #include "stegnav/eval/episode_runner.hpp"
+#include "stegnav/eval/oracle_agent.hpp"
 #include "stegnav/eval/progress.hpp"
 #include "stegnav/eval/result_store.hpp"
 #include "stegnav/vlm/backend_factory.hpp"
+#include "stegnav/vlm/sha256.hpp"
 
 namespace stegnav::eval {
 namespace {
@@ -108,7 +111,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
   Manifest manifest = manifest_for_this_process(options.command_line);
   manifest.config = to_json(config);
   manifest.seeds = {{"run", config.seed}, {"vlm_offline", config.vlm.offline.seed}};
-  manifest.vlm_backend = config.agent == "frontier" ? "none" : config.vlm.backend;
+  manifest.vlm_backend = config.agent == "stegnav" ? config.vlm.backend : "none";
   manifest.vlm_model = config.vlm.backend == "offline" ? "offline-reasoner-v1" : config.vlm.model;
   manifest.protocol = protocol.name;
   manifest.profile = config.profile;
@@ -166,10 +169,25 @@ RunSummary run_evaluation(const EvalOptions& options) {
   EpisodeSettings settings;
   settings.simulator = config.simulator;
   settings.simulator.render.threads = 1;
+  settings.camera_pitch_deg = config.camera_pitch_deg;
   settings.detector = config.detector;
   settings.embodiment = config.embodiment;
   settings.protocol = protocol;
   settings.seed = config.seed;
+
+  // prompt images, content-addressed: each distinct image is written once
+  std::mutex images_mutex;
+  std::set<std::string> images_written;
+  const fs::path images_dir = fs::path(options.out_dir) / "traces" / "images";
+  if (options.trace_images) fs::create_directories(images_dir);
+  agent::TraceImageSink image_sink = [&](const RgbImage& image) {
+    std::string bytes(reinterpret_cast<const char*>(image.data()), image.values().size());
+    bytes += cat(":", image.width(), "x", image.height());
+    const std::string name = "images/" + vlm::sha256_hex(bytes) + ".png";
+    std::lock_guard<std::mutex> lock(images_mutex);
+    if (images_written.insert(name).second) write_rgb_png((fs::path(options.out_dir) / "traces" / name).string(), image);
+    return name;
+  };
 
   std::atomic<size_t> next{0};
   std::mutex error_mutex;
@@ -181,9 +199,13 @@ RunSummary run_evaluation(const EvalOptions& options) {
     try {
       if (config.agent == "frontier") {
         agent = std::make_unique<agent::FrontierAgent>(config.stegnav, priors);
+      } else if (config.agent == "oracle") {
+        agent = std::make_unique<OracleAgent>();
       } else {
         client = std::make_unique<vlm::VlmClient>(vlm::make_backend(config.vlm), config.vlm.prices);
-        agent = std::make_unique<agent::StegnavAgent>(config.stegnav, priors, client.get());
+        auto stegnav = std::make_unique<agent::StegnavAgent>(config.stegnav, priors, client.get());
+        if (options.trace_images) stegnav->set_trace_image_sink(image_sink);
+        agent = std::move(stegnav);
       }
     } catch (const Error& e) {
       std::lock_guard<std::mutex> lock(error_mutex);

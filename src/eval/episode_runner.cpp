@@ -9,6 +9,7 @@
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/dataset/ids.hpp"
 #include "stegnav/eval/error_analysis.hpp"
+#include "stegnav/eval/oracle_agent.hpp"
 #include "stegnav/perception/simulated_detector.hpp"
 #include "stegnav/sim/geodesic.hpp"
 #include "stegnav/sim/scene_loader.hpp"
@@ -97,7 +98,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
   sim::AgentState start;
   start.position_m = episode.start.position_m;
   start.yaw_deg = yaw_deg_from_quat(quat_from_xyzw(episode.start.rotation_xyzw));
-  start.pitch_deg = settings.simulator.camera.hfov_deg > 0 ? 0.0 : 0.0;
+  start.pitch_deg = settings.camera_pitch_deg;
   simulator.reset(start);
   EmbodimentConfig embodiment_config = settings.embodiment;
   embodiment_config.max_actions = settings.protocol.max_steps;
@@ -144,6 +145,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
       }
       const agent::Query query = make_query(file, episode, t, input.episode_dir);
       evidence.instance_query = query.instance_specific();
+      if (auto* oracle = dynamic_cast<OracleAgent*>(&agent)) oracle->prepare(&simulator, goals);
       outcome = agent.run_subtask(query, body);
     } catch (const Error& e) {
       result.crashed = true;

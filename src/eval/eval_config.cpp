@@ -21,8 +21,9 @@ EvalConfig read_eval_config(const nlohmann::json& json, const std::string& sourc
   f.read("profile", &c.profile);
   f.read("seed", &c.seed);
   f.read("protocol", &c.protocol);
-  f.read("agent", &c.agent, [](const std::string& a) { return a == "stegnav" || a == "frontier"; },
-         "stegnav or frontier");
+  f.read("agent", &c.agent,
+         [](const std::string& a) { return a == "stegnav" || a == "frontier" || a == "oracle"; },
+         "stegnav, frontier or oracle");
   f.read("threads", &c.threads, [](int t) { return t >= 1; }, ">= 1");
   if (f.has("camera")) {
     JsonFields cam = f.object("camera");

@@ -128,6 +128,8 @@ TableRun load_table_run(const std::string& run_dir) {
   }
   if (!run.manifest.agent.empty()) {
     run.label = run.manifest.agent + (run.manifest.ablation.empty() ? "" : " (" + run.manifest.ablation + ")");
+    // the oracle sees ground truth: an upper bound, never a method
+    if (run.manifest.agent == "oracle") run.label = "oracle (ground truth, upper bound)";
   } else {
     run.label = folder_name(run_dir);
   }

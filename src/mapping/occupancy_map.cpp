@@ -7,22 +7,14 @@
 #include <limits>
 #include <vector>
 
+#include "mapping/occupancy_columns.hpp"
+
 namespace stegnav::mapping {
 namespace {
 
-constexpr std::uint8_t kDirty = 1;      // column touched since the last grid()
-constexpr std::uint8_t kFootprint = 2;  // the body stood on the column
-
-// The voxel layers of the height band above one floor (octree y keys).
-struct Band {
-  int floor_lo = 0;     // lowest floor-layer key (the voxel holding floor_y - r)
-  int obstacle_lo = 0;  // lowest obstacle key (the voxel holding floor_y + min_obstacle_height)
-  int top = 0;          // highest obstacle key (the voxel holding floor_y + agent_height)
-  bool operator==(const Band& o) const {
-    return floor_lo == o.floor_lo && obstacle_lo == o.obstacle_lo && top == o.top;
-  }
-  bool operator!=(const Band& o) const { return !(*this == o); }
-};
+// OctoMap's inner nodes are brought up to date and pruned every this many
+// frames (updates are lazy; nothing here reads an inner node).
+constexpr int kMaintainEveryFrames = 32;
 
 // Part of the segment a -> b (t in [0, 1]) with y in [y_lo, y_hi]; false when none.
 bool clip_to_slab(const Vec3f& a, const Vec3f& b, float y_lo, float y_hi, float* t0, float* t1) {
@@ -48,15 +40,13 @@ struct OccupancyMap::Impl {
   }
 
   octomap::OcTree tree;
+  // 2D states and a copy of every inserted voxel's log-odds (see occupancy_columns.hpp)
+  mutable ColumnCache columns;
+  int frames_since_maintenance = 0;
   // scratch reused between frames
-  octomap::KeySet free_keys, occupied_keys, free_ends;
+  std::vector<float> ray_x, ray_y;  // camera-frame ray components of the sampled columns and rows
+  std::vector<octomap::OcTreeKey> free_keys, occupied_keys;
   octomap::KeyRay key_ray;
-  // the 2D column cache over octree keys [kx0, kx0 + cols) x [kz0, kz0 + rows)
-  mutable int kx0 = 0, kz0 = 0, cols = 0, rows = 0;
-  mutable std::vector<Cell> state;
-  mutable std::vector<std::uint8_t> flags;
-  mutable std::vector<std::int32_t> dirty;  // cache indices with kDirty set
-  mutable Band cached_band{0, 0, -1};
 
   Band band(float floor_y_m, const OccupancyMapConfig& c) const {
     const double r = c.resolution_m;
@@ -64,53 +54,38 @@ struct OccupancyMap::Impl {
                 tree.coordToKey(floor_y_m + c.agent_height_m)};
   }
 
-  // Grows the cache to hold the key box [x_lo, x_hi] x [z_lo, z_hi].
-  void ensure(int x_lo, int x_hi, int z_lo, int z_hi) const {
-    if (cols > 0 && x_lo >= kx0 && z_lo >= kz0 && x_hi < kx0 + cols && z_hi < kz0 + rows) return;
-    constexpr int kSlack = 32;  // cells added on a side that grows, so growth is rare
-    const int nx0 = cols > 0 ? std::min(kx0, x_lo - kSlack) : x_lo - kSlack;
-    const int nz0 = rows > 0 ? std::min(kz0, z_lo - kSlack) : z_lo - kSlack;
-    const int nx1 = cols > 0 ? std::max(kx0 + cols, x_hi + 1 + kSlack) : x_hi + 1 + kSlack;
-    const int nz1 = rows > 0 ? std::max(kz0 + rows, z_hi + 1 + kSlack) : z_hi + 1 + kSlack;
-    std::vector<Cell> new_state(static_cast<size_t>(nx1 - nx0) * (nz1 - nz0), Cell::unexplored);
-    std::vector<std::uint8_t> new_flags(new_state.size(), 0);
-    dirty.clear();
-    for (int z = 0; z < rows; ++z) {
-      for (int x = 0; x < cols; ++x) {
-        const size_t from = static_cast<size_t>(z) * cols + x;
-        const size_t to = static_cast<size_t>(z + kz0 - nz0) * (nx1 - nx0) + (x + kx0 - nx0);
-        new_state[to] = state[from];
-        new_flags[to] = flags[from];
-        if (new_flags[to] & kDirty) dirty.push_back(static_cast<std::int32_t>(to));
-      }
+  // The cache index of voxel k, growing the cache when k lies outside it
+  // (by 32 columns and 4 layers a side, so rarely; marks survive the growth).
+  size_t voxel(const octomap::OcTreeKey& k) {
+    if (!columns.contains(k[0], k[1], k[2])) {
+      KeyBox box;
+      box.extend(k[0] - 1, k[1] - 1, k[2] - 1);
+      box.extend(k[0] + 1, k[1] + 1, k[2] + 1);
+      columns.ensure(box);
     }
-    kx0 = nx0;
-    kz0 = nz0;
-    cols = nx1 - nx0;
-    rows = nz1 - nz0;
-    state.swap(new_state);
-    flags.swap(new_flags);
+    return columns.voxel(k[0], k[1], k[2]);
   }
 
-  void touch(int kx, int kz) const {
-    const size_t i = static_cast<size_t>(kz - kz0) * cols + (kx - kx0);
-    if (flags[i] & kDirty) return;
-    flags[i] |= kDirty;
-    dirty.push_back(static_cast<std::int32_t>(i));
+  // One sensor-model update of voxel k (cache index v); false when the voxel
+  // is clamped at the bound the update pushes towards, where OctoMap's
+  // updateNode would return without a change (found here without its search).
+  bool update(const octomap::OcTreeKey& k, size_t v, bool hit) {
+    float& l = columns.log_odds(v);
+    if (!std::isnan(l) && (hit ? l >= tree.getClampingThresMaxLog() : l <= tree.getClampingThresMinLog())) {
+      return false;
+    }
+    const octomap::OcTreeNode* node =
+        tree.updateNode(k, hit ? tree.getProbHitLog() : tree.getProbMissLog(), /*lazy_eval=*/true);
+    l = node->getLogOdds();
+    columns.touch(columns.column_of_voxel(v));
+    return true;
   }
 
-  // The 2D state of one column for `b` (see the header).
-  Cell column_state(int kx, int kz, std::uint8_t column_flags, const Band& b) const {
-    bool known = false;
-    for (int ky = b.floor_lo; ky <= b.top; ++ky) {
-      const octomap::OcTreeNode* node =
-          tree.search(octomap::OcTreeKey(static_cast<octomap::key_type>(kx), static_cast<octomap::key_type>(ky),
-                                         static_cast<octomap::key_type>(kz)));
-      if (node == nullptr) continue;
-      if (ky >= b.obstacle_lo && tree.isNodeOccupied(node)) return Cell::occupied;
-      known = true;
-    }
-    return known || (column_flags & kFootprint) ? Cell::free : Cell::unexplored;
+  // Inner-node occupancy and pruning, skipped by the lazy updates.
+  void maintain() {
+    tree.updateInnerOccupancy();
+    tree.prune();
+    frames_since_maintenance = 0;
   }
 };
 
@@ -173,64 +148,68 @@ IntegrateStats OccupancyMap::integrate(const View& view, float floor_y_m) {
   const Vec3f origin = camera.pose.position_m;
   const float max_range = static_cast<float>(config_.max_range_m);
   const int stride = config_.pixel_stride;
+  // Camera::ray_camera's terms per column and row, computed as it does
+  const double f = camera.intrinsics.focal_px();
+  const double cx = 0.5 * camera.intrinsics.width_px, cy = 0.5 * camera.intrinsics.height_px;
+  m.ray_x.clear();
+  m.ray_y.clear();
+  for (int x = stride / 2; x < depth.width(); x += stride) m.ray_x.push_back(static_cast<float>((x + 0.5 - cx) / f));
+  for (int y = stride / 2; y < depth.height(); y += stride) {
+    m.ray_y.push_back(static_cast<float>(-(y + 0.5 - cy) / f));
+  }
 
-  // rays of the sampled pixels: one ray per endpoint voxel
+  // the sampled pixels' rays clipped to the slab, one per endpoint voxel (the
+  // first pixel's in scan order; ends inside the slab and other ends
+  // separately); the voxels a cast ray crosses are queued as free once
+  m.columns.begin_frame();
   m.free_keys.clear();
   m.occupied_keys.clear();
-  m.free_ends.clear();
-  for (int y = stride / 2; y < depth.height(); y += stride) {
-    for (int x = stride / 2; x < depth.width(); x += stride) {
+  for (size_t row = 0; row < m.ray_y.size(); ++row) {
+    const int y = stride / 2 + static_cast<int>(row) * stride;
+    for (size_t col = 0; col < m.ray_x.size(); ++col) {
+      const int x = stride / 2 + static_cast<int>(col) * stride;
       const float d = depth.at(x, y);
       if (!(d > 0.0f) || !std::isfinite(d)) continue;
       ++stats.pixels_used;
-      const Vec3f p_camera = camera.ray_camera(x, y) * d;
+      const Vec3f p_camera = Vec3f(m.ray_x[col], m.ray_y[row], -1.0f) * d;
       const float range = p_camera.norm();
       const bool hit = range <= max_range;
       const Vec3f end = origin + R * (hit ? p_camera : Vec3f(p_camera * (max_range / range)));
       float t0 = 0.0f, t1 = 1.0f;
       if (!clip_to_slab(origin, end, y_lo, y_hi, &t0, &t1)) continue;
-      const Vec3f a = origin + t0 * (end - origin), b = origin + t1 * (end - origin);
+      const octomap::point3d a = to_octomap(origin + t0 * (end - origin)), b = to_octomap(origin + t1 * (end - origin));
       const bool ends_inside = hit && end.y() >= y_lo && end.y() <= y_hi;
       octomap::OcTreeKey end_key;
-      if (!m.tree.coordToKeyChecked(to_octomap(b), end_key)) continue;
-      octomap::KeySet& ends = ends_inside ? m.occupied_keys : m.free_ends;
-      if (!ends.insert(end_key).second) continue;  // a ray to this voxel is cast already
+      if (!m.tree.coordToKeyChecked(b, end_key)) continue;
+      const std::uint32_t end_mark = ends_inside ? kMarkOccupiedEnd : kMarkFreeEnd;
+      const size_t end_voxel = m.voxel(end_key);
+      if (m.columns.marks(end_voxel) & end_mark) continue;  // a ray to this voxel is cast already
+      m.columns.add_marks(end_voxel, end_mark);
+      if (ends_inside) m.occupied_keys.push_back(end_key);
       ++stats.rays_cast;
-      if (m.tree.computeRayKeys(to_octomap(a), to_octomap(b), m.key_ray)) {
-        m.free_keys.insert(m.key_ray.begin(), m.key_ray.end());
+      if (!m.tree.computeRayKeys(a, b, m.key_ray)) continue;
+      for (const octomap::OcTreeKey& k : m.key_ray) {
+        const size_t v = m.voxel(k);
+        if (m.columns.marks(v) & kMarkCrossed) continue;
+        m.columns.add_marks(v, kMarkCrossed);
+        m.free_keys.push_back(k);
       }
     }
   }
 
-  // grow the column cache over every key about to change
-  int x_lo = std::numeric_limits<int>::max(), x_hi = std::numeric_limits<int>::min();
-  int z_lo = x_lo, z_hi = x_hi;
-  const auto extend = [&](const octomap::KeySet& keys) {
-    for (const octomap::OcTreeKey& k : keys) {
-      x_lo = std::min<int>(x_lo, k[0]);
-      x_hi = std::max<int>(x_hi, k[0]);
-      z_lo = std::min<int>(z_lo, k[2]);
-      z_hi = std::max<int>(z_hi, k[2]);
-    }
-  };
-  extend(m.free_keys);
-  extend(m.occupied_keys);
-  if (x_lo > x_hi) return stats;
-  m.ensure(x_lo, x_hi, z_lo, z_hi);
-
   // octree updates: free along the rays, occupied at the ends (a voxel both
   // crossed and hit in this frame counts as hit)
   for (const octomap::OcTreeKey& k : m.free_keys) {
-    if (m.occupied_keys.count(k) != 0) continue;
-    m.tree.updateNode(k, false);
-    m.touch(k[0], k[2]);
+    const size_t v = m.voxel(k);
+    if (m.columns.marks(v) & kMarkOccupiedEnd) continue;
     ++stats.free_updates;
+    if (!m.update(k, v, false)) ++stats.unchanged_updates;
   }
   for (const octomap::OcTreeKey& k : m.occupied_keys) {
-    m.tree.updateNode(k, true);
-    m.touch(k[0], k[2]);
     ++stats.occupied_updates;
+    if (!m.update(k, m.voxel(k), true)) ++stats.unchanged_updates;
   }
+  if (++m.frames_since_maintenance >= kMaintainEveryFrames) m.maintain();
   return stats;
 }
 
@@ -239,42 +218,34 @@ void OccupancyMap::mark_footprint(const Vec3f& position_m, float radius_m) {
   const double r = config_.resolution_m;
   const int kx = m.tree.coordToKey(position_m.x()), kz = m.tree.coordToKey(position_m.z());
   const int reach = static_cast<int>(std::ceil(radius_m / r));
-  m.ensure(kx - reach, kx + reach, kz - reach, kz + reach);
+  KeyBox box;  // columns only, no voxel layer
+  box.x_lo = kx - reach;
+  box.x_hi = kx + reach;
+  box.z_lo = kz - reach;
+  box.z_hi = kz + reach;
+  m.columns.ensure(box);
   for (int dz = -reach; dz <= reach; ++dz) {
     for (int dx = -reach; dx <= reach; ++dx) {
       const double cx = m.tree.keyToCoord(static_cast<octomap::key_type>(kx + dx));
       const double cz = m.tree.keyToCoord(static_cast<octomap::key_type>(kz + dz));
       if (std::hypot(cx - position_m.x(), cz - position_m.z()) > radius_m) continue;
-      const size_t i = static_cast<size_t>(kz + dz - m.kz0) * m.cols + (kx + dx - m.kx0);
-      m.flags[i] |= kFootprint;
-      m.touch(kx + dx, kz + dz);
+      m.columns.set_footprint(m.columns.column(kx + dx, kz + dz));
     }
   }
 }
 
 OccupancyGrid2D OccupancyMap::grid(float floor_y_m) const {
   const Impl& m = *impl_;
-  // recompute the touched columns (all of them for another band)
-  const Band band = m.band(floor_y_m, config_);
-  if (band != m.cached_band) {
-    m.dirty.clear();
-    for (size_t i = 0; i < m.flags.size(); ++i) {
-      m.flags[i] |= kDirty;
-      m.dirty.push_back(static_cast<std::int32_t>(i));
-    }
-    m.cached_band = band;
-  }
-  for (const std::int32_t i : m.dirty) {
-    m.state[i] = m.column_state(m.kx0 + i % m.cols, m.kz0 + i / m.cols, m.flags[i], band);
-    m.flags[i] &= static_cast<std::uint8_t>(~kDirty);
-  }
-  m.dirty.clear();
+  ColumnCache& columns = m.columns;
+  columns.refresh(m.band(floor_y_m, config_), m.tree.getOccupancyThresLog());
+  const std::vector<Cell>& state = columns.states();
+  const int cols = columns.cols(), rows = columns.rows();
 
   // the known extent in cache cells
-  int c_lo = m.cols, c_hi = -1, r_lo = m.rows, r_hi = -1;
-  for (int row = 0; row < m.rows; ++row) {
-    for (int col = 0; col < m.cols; ++col) {
-      if (m.state[static_cast<size_t>(row) * m.cols + col] == Cell::unexplored) continue;
+  int c_lo = cols, c_hi = -1, r_lo = rows, r_hi = -1;
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {
+      if (state[static_cast<size_t>(row) * cols + col] == Cell::unexplored) continue;
       c_lo = std::min(c_lo, col);
       c_hi = std::max(c_hi, col);
       r_lo = std::min(r_lo, row);
@@ -286,7 +257,7 @@ OccupancyGrid2D OccupancyMap::grid(float floor_y_m) const {
 
   // copy it out with the margin; cell (0, 0)'s lower corner is key (kx, kz)'s
   const int margin = config_.grid_margin_cells;
-  const int key_x0 = m.kx0 + c_lo - margin, key_z0 = m.kz0 + r_lo - margin;
+  const int key_x0 = columns.x0() + c_lo - margin, key_z0 = columns.z0() + r_lo - margin;
   const auto lower_edge = [&](int key) {
     return static_cast<float>(m.tree.keyToCoord(static_cast<octomap::key_type>(key)) - 0.5 * config_.resolution_m);
   };
@@ -294,12 +265,15 @@ OccupancyGrid2D OccupancyMap::grid(float floor_y_m) const {
                       lower_edge(key_z0));
   for (int row = r_lo; row <= r_hi; ++row) {
     for (int col = c_lo; col <= c_hi; ++col) {
-      out.set(CellIndex{col - c_lo + margin, row - r_lo + margin}, m.state[static_cast<size_t>(row) * m.cols + col]);
+      out.set(CellIndex{col - c_lo + margin, row - r_lo + margin}, state[static_cast<size_t>(row) * cols + col]);
     }
   }
   return out;
 }
 
-size_t OccupancyMap::leaf_count() const { return impl_->tree.getNumLeafNodes(); }
+size_t OccupancyMap::leaf_count() const {
+  impl_->maintain();
+  return impl_->tree.getNumLeafNodes();
+}
 
 }  // namespace stegnav::mapping

@@ -1,11 +1,22 @@
 // The occupancy map from synthetic depth frames whose geometry is known:
-// a floor at y = 0 and one wall plane, ray-traced here pixel by pixel.
+// a floor at y = 0 and one wall plane, ray-traced here pixel by pixel; and
+// its fast path against plain OctoMap on views rendered in a generated house.
 #include "stegnav/mapping/occupancy_map.hpp"
 
 #include <catch2/catch.hpp>
+#include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <set>
+#include <utility>
+
+#include "stegnav/scene/house_generator.hpp"
+#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/renderer.hpp"
+#include "stegnav/sim/scene_loader.hpp"
 
 namespace stegnav::mapping {
 namespace {
@@ -53,6 +64,151 @@ View view_of(const CameraPose& pose, const WallPlane& wall, int size_px = 256) {
 Cell cell_at(const OccupancyGrid2D& grid, float x_m, float z_m) {
   const CellIndex c = grid.cell_of(x_m, z_m);
   return grid.contains(c) ? grid.at(c) : Cell::unexplored;
+}
+
+// The occupancy map as computed before the column cache: hash-set
+// deduplication, eager OctoMap updates (inner nodes and pruning after every
+// update) and one octree search per voxel of a column in grid(). The fast
+// path must give the same statistics and grids.
+class ReferenceOccupancy {
+ public:
+  explicit ReferenceOccupancy(const OccupancyMapConfig& c) : config_(c), tree_(c.resolution_m) {
+    tree_.setProbHit(c.hit_probability);
+    tree_.setProbMiss(c.miss_probability);
+  }
+
+  IntegrateStats integrate(const View& view, float floor_y_m) {
+    IntegrateStats stats;
+    const Camera& camera = view.camera;
+    const float r = static_cast<float>(config_.resolution_m);
+    const int floor_lo = tree_.coordToKey(floor_y_m - config_.resolution_m);
+    const int top = tree_.coordToKey(floor_y_m + config_.agent_height_m);
+    const float y_lo = static_cast<float>(tree_.keyToCoord(static_cast<octomap::key_type>(floor_lo))) - 0.5f * r + 1e-4f;
+    const float y_hi = static_cast<float>(tree_.keyToCoord(static_cast<octomap::key_type>(top))) + 0.5f * r - 1e-4f;
+    const Eigen::Matrix3f R = camera.R_world_camera();
+    const Vec3f origin = camera.pose.position_m;
+    const float max_range = static_cast<float>(config_.max_range_m);
+    const int stride = config_.pixel_stride;
+    octomap::KeySet free_keys, occupied_keys, free_ends;
+    octomap::KeyRay key_ray;
+    for (int y = stride / 2; y < view.depth.height(); y += stride) {
+      for (int x = stride / 2; x < view.depth.width(); x += stride) {
+        const float d = view.depth.at(x, y);
+        if (!(d > 0.0f) || !std::isfinite(d)) continue;
+        ++stats.pixels_used;
+        const Vec3f p_camera = camera.ray_camera(x, y) * d;
+        const float range = p_camera.norm();
+        const bool hit = range <= max_range;
+        const Vec3f end = origin + R * (hit ? p_camera : Vec3f(p_camera * (max_range / range)));
+        // clip to the slab [y_lo, y_hi]
+        const float dy = end.y() - origin.y();
+        float t0 = 0.0f, t1 = 1.0f;
+        if (std::fabs(dy) < 1e-9f) {
+          if (origin.y() < y_lo || origin.y() > y_hi) continue;
+        } else {
+          float ta = (y_lo - origin.y()) / dy, tb = (y_hi - origin.y()) / dy;
+          if (ta > tb) std::swap(ta, tb);
+          t0 = std::max(0.0f, ta);
+          t1 = std::min(1.0f, tb);
+          if (!(t0 < t1)) continue;
+        }
+        const Vec3f a = origin + t0 * (end - origin), b = origin + t1 * (end - origin);
+        const bool ends_inside = hit && end.y() >= y_lo && end.y() <= y_hi;
+        octomap::OcTreeKey end_key;
+        if (!tree_.coordToKeyChecked(octomap::point3d(b.x(), b.y(), b.z()), end_key)) continue;
+        octomap::KeySet& ends = ends_inside ? occupied_keys : free_ends;
+        if (!ends.insert(end_key).second) continue;
+        ++stats.rays_cast;
+        if (tree_.computeRayKeys(octomap::point3d(a.x(), a.y(), a.z()), octomap::point3d(b.x(), b.y(), b.z()),
+                                 key_ray)) {
+          free_keys.insert(key_ray.begin(), key_ray.end());
+        }
+      }
+    }
+    for (const octomap::OcTreeKey& k : free_keys) {
+      if (occupied_keys.count(k) != 0) continue;
+      tree_.updateNode(k, false);
+      columns_.emplace(k[0], k[2]);
+      ++stats.free_updates;
+    }
+    for (const octomap::OcTreeKey& k : occupied_keys) {
+      tree_.updateNode(k, true);
+      columns_.emplace(k[0], k[2]);
+      ++stats.occupied_updates;
+    }
+    return stats;
+  }
+
+  void mark_footprint(const Vec3f& p, float radius_m) {
+    const int kx = tree_.coordToKey(p.x()), kz = tree_.coordToKey(p.z());
+    const int reach = static_cast<int>(std::ceil(radius_m / config_.resolution_m));
+    for (int dz = -reach; dz <= reach; ++dz) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const double cx = tree_.keyToCoord(static_cast<octomap::key_type>(kx + dx));
+        const double cz = tree_.keyToCoord(static_cast<octomap::key_type>(kz + dz));
+        if (std::hypot(cx - p.x(), cz - p.z()) > radius_m) continue;
+        footprint_.emplace(kx + dx, kz + dz);
+        columns_.emplace(kx + dx, kz + dz);
+      }
+    }
+  }
+
+  OccupancyGrid2D grid(float floor_y_m) const {
+    const int floor_lo = tree_.coordToKey(floor_y_m - config_.resolution_m);
+    const int obstacle_lo = tree_.coordToKey(floor_y_m + config_.min_obstacle_height_m);
+    const int top = tree_.coordToKey(floor_y_m + config_.agent_height_m);
+    std::vector<std::pair<std::pair<int, int>, Cell>> known;
+    int x_lo = std::numeric_limits<int>::max(), x_hi = std::numeric_limits<int>::min();
+    int z_lo = x_lo, z_hi = x_hi;
+    for (const auto& [kx, kz] : columns_) {
+      bool any = false, occupied = false;
+      for (int ky = floor_lo; ky <= top && !occupied; ++ky) {
+        const octomap::OcTreeNode* node =
+            tree_.search(octomap::OcTreeKey(static_cast<octomap::key_type>(kx), static_cast<octomap::key_type>(ky),
+                                            static_cast<octomap::key_type>(kz)));
+        if (node == nullptr) continue;
+        any = true;
+        occupied = ky >= obstacle_lo && tree_.isNodeOccupied(node);
+      }
+      const Cell cell = occupied ? Cell::occupied
+                                 : any || footprint_.count({kx, kz}) != 0 ? Cell::free : Cell::unexplored;
+      if (cell == Cell::unexplored) continue;
+      known.push_back({{kx, kz}, cell});
+      x_lo = std::min(x_lo, kx);
+      x_hi = std::max(x_hi, kx);
+      z_lo = std::min(z_lo, kz);
+      z_hi = std::max(z_hi, kz);
+    }
+    const float res = static_cast<float>(config_.resolution_m);
+    if (known.empty()) return OccupancyGrid2D(0, 0, res, 0.0f, 0.0f);
+    const int margin = config_.grid_margin_cells;
+    const auto lower_edge = [&](int key) {
+      return static_cast<float>(tree_.keyToCoord(static_cast<octomap::key_type>(key)) - 0.5 * config_.resolution_m);
+    };
+    OccupancyGrid2D out(x_hi - x_lo + 1 + 2 * margin, z_hi - z_lo + 1 + 2 * margin, res,
+                        lower_edge(x_lo - margin), lower_edge(z_lo - margin));
+    for (const auto& [key, cell] : known) out.set(CellIndex{key.first - x_lo + margin, key.second - z_lo + margin}, cell);
+    return out;
+  }
+
+  size_t leaf_count() const { return tree_.getNumLeafNodes(); }
+
+ private:
+  OccupancyMapConfig config_;
+  octomap::OcTree tree_;
+  std::set<std::pair<int, int>> columns_;    // (x, z) keys ever updated or stood on
+  std::set<std::pair<int, int>> footprint_;  // (x, z) keys the body stood on
+};
+
+// The two grids are the same map: extent, origin and every cell.
+void require_same_grid(const OccupancyGrid2D& fast, const OccupancyGrid2D& reference) {
+  REQUIRE(fast.cols() == reference.cols());
+  REQUIRE(fast.rows() == reference.rows());
+  CHECK(fast.origin_x_m() == reference.origin_x_m());
+  CHECK(fast.origin_z_m() == reference.origin_z_m());
+  size_t differing = 0;
+  for (size_t i = 0; i < fast.cells().size(); ++i) differing += fast.cells()[i] != reference.cells()[i];
+  CHECK(differing == 0);
 }
 
 }  // namespace
@@ -189,6 +345,72 @@ TEST_CASE("occupancy map: incremental grids equal a grid from scratch", "[mappin
   REQUIRE(a.rows() == b.rows());
   CHECK(a.origin_x_m() == b.origin_x_m());
   CHECK(a.cells() == b.cells());
+}
+
+TEST_CASE("occupancy map: the fast path gives plain OctoMap's statistics, grids and leaves on rendered house views",
+          "[mapping]") {
+  // a generated house, rendered depth of look-arounds at its navigable points
+  scene::GeneratorConfig generator;
+  generator.plan.min_rooms = 3;
+  generator.plan.max_rooms = 4;
+  const scene::GeneratedHouse house = scene::generate_house(11, generator, scene::make_generator_catalog(generator));
+  const auto caster = std::make_shared<const sim::RayCaster>(
+      sim::make_scene_asset(house.name, house.house.mesh, house.house.triangle_instance, house.house.semantics));
+  const sim::NavGrid nav = sim::NavGrid::build(*caster, sim::NavGridConfig{});
+  sim::RenderConfig render_config;
+  render_config.threads = 1;
+  const auto renderer = sim::make_renderer(sim::RendererKind::embree_raw_depth, caster, render_config);
+  std::vector<Vec3f> poses;  // island points at least 1.5 m apart
+  for (sim::NavNodeId n = 0; n < static_cast<sim::NavNodeId>(nav.node_count()) && poses.size() < 10; ++n) {
+    if (nav.island_of(n) != 0) continue;
+    const Vec3f p = nav.position_of(n);
+    if (std::all_of(poses.begin(), poses.end(), [&](const Vec3f& q) { return (p - q).norm() >= 1.5f; })) {
+      poses.push_back(p);
+    }
+  }
+  REQUIRE(poses.size() == 10);
+
+  // the paper's look-around (HFOV 120, pitch -30) and a level HFOV 90 one in
+  // turn, 140 frames (over four of the fast path's tree maintenances); the
+  // last two look-arounds on a floor 0.8 m up, which moves the slab
+  OccupancyMapConfig config;
+  OccupancyMap fast(config);
+  ReferenceOccupancy reference(config);
+  sim::Frame frame;
+  size_t unchanged = 0, changes = 0;
+  for (size_t i = 0; i < 2 * poses.size(); ++i) {
+    const Vec3f& feet = poses[i % poses.size()];
+    const float floor_y = feet.y() + (i + 2 >= 2 * poses.size() ? 0.8f : 0.0f);
+    View view;
+    view.camera.intrinsics = CameraIntrinsics{256, 256, i % 2 == 0 ? 120.0 : 90.0};
+    for (int k = 0; k < 7; ++k) {
+      view.camera.pose = CameraPose{feet + Vec3f(0.0f, 1.5f, 0.0f), 40.0 * k + 13.0 * i, i % 2 == 0 ? -30.0 : 0.0};
+      renderer->render(view.camera, &frame);
+      view.depth = frame.depth;
+      const IntegrateStats a = fast.integrate(view, floor_y), b = reference.integrate(view, floor_y);
+      INFO("look-around " << i << ", view " << k);
+      REQUIRE(a.pixels_used == b.pixels_used);
+      REQUIRE(a.rays_cast == b.rays_cast);
+      REQUIRE(a.free_updates == b.free_updates);
+      REQUIRE(a.occupied_updates == b.occupied_updates);
+      unchanged += a.unchanged_updates;
+      changes += a.free_updates + a.occupied_updates - a.unchanged_updates;
+    }
+    fast.mark_footprint(feet, 0.18f);
+    reference.mark_footprint(feet, 0.18f);
+    INFO("look-around " << i);
+    require_same_grid(fast.grid(floor_y), reference.grid(floor_y));
+  }
+  // both kinds of update happened: changes and skipped clamped voxels
+  CHECK(changes > 10000);
+  CHECK(unchanged > 10000);
+  // another band, and back (the cache recomputes every column)
+  for (const float dy : {0.3f, -0.2f, 0.0f}) {
+    INFO("band at floor + " << dy);
+    require_same_grid(fast.grid(poses[0].y() + dy), reference.grid(poses[0].y() + dy));
+  }
+  // the same octree: eager pruning and the fast path's prune give one leaf count
+  CHECK(fast.leaf_count() == reference.leaf_count());
 }
 
 TEST_CASE("occupancy map config is read strictly", "[mapping]") {

@@ -5,6 +5,7 @@
 // of verified outcomes (event anchors) kept across the subtasks of an
 // episode, re-associated with live scene nodes by id or appearance.
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,5 +80,20 @@ struct AnchorLink {
   double similarity = 0.0;  // rho, for appearance / verifier links
 };
 const char* to_string(AnchorLink::How how);
+
+// May this anchor support the current query? Same category, and an anchor
+// made by a category (object) query never validates an instance query.
+bool anchor_compatible(const EventAnchor& anchor, const Query& query);
+
+// Decides whether the anchor and a live node are the same physical
+// instance when appearance is ambiguous (the identity prompt, prompt 5).
+using IdentityVerifier = std::function<bool(const EventAnchor& anchor, const mapping::ObjectNode& node)>;
+
+// Re-associates an anchor with the live scene graph: its id when live, the
+// node it was merged into, else the same-category node of highest
+// appearance similarity rho: accepted at rho >= accept with consistent room
+// labels, rejected at rho <= reject, and in between the verifier decides.
+AnchorLink associate_anchor(const EventAnchor& anchor, const mapping::SceneGraph& graph, double accept,
+                            double reject, const IdentityVerifier& verifier);
 
 }  // namespace stegnav::agent

@@ -4,6 +4,7 @@
 // long-term memory across the subtasks of one episode (lifelong
 // navigation) and forget them at begin_episode().
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,5 +66,9 @@ class NavigationAgent {
 };
 
 using NavigationAgentPtr = std::unique_ptr<NavigationAgent>;
+
+// Where a trace's prompt images go: returns the name the trace records for
+// the image (the evaluation writes it to a file); unset = images not kept.
+using TraceImageSink = std::function<std::string(const RgbImage& image)>;
 
 }  // namespace stegnav::agent

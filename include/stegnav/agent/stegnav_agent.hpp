@@ -57,6 +57,8 @@ class StegnavAgent : public NavigationAgent {
   }
 
   const StegnavConfig& config() const { return config_; }
+  // Keeps every prompt image through `sink` and records its name in the trace.
+  void set_trace_image_sink(TraceImageSink sink) { image_sink_ = std::move(sink); }
   const PromptSet& prompts() const { return prompts_; }
   const WorldModel* world() const { return world_.get(); }
 
@@ -97,6 +99,7 @@ class StegnavAgent : public NavigationAgent {
   BodyPose last_pose_;
   perception::AppearanceFeature reference_feature_;
   std::vector<GroundedNode> last_grounded_;
+  TraceImageSink image_sink_;
 };
 
 }  // namespace stegnav::agent

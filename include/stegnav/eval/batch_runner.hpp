@@ -22,6 +22,7 @@ struct EvalOptions {
   bool first_episode_per_scene = false;  // the paper's ablation protocol
   int max_episodes = 0;                  // 0 = all (after the shard and first-episode filters)
   bool write_traces = true;              // traces/<scene>__<episode>.json
+  bool trace_images = false;             // every prompt image, once, as traces/images/<sha256>.png
   std::vector<std::string> command_line;
 };
 

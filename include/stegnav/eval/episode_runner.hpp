@@ -38,6 +38,7 @@ SceneResources load_scene_resources(const std::string& mesh_path, const sim::Nav
 
 struct EpisodeSettings {
   sim::SimulatorConfig simulator;                  // the agent's camera and body
+  double camera_pitch_deg = -30.0;                 // camera tilt at the episode start (paper: -30)
   perception::SimulatedDetectorConfig detector;
   EmbodimentConfig embodiment;
   dataset::SuccessProtocol protocol;

@@ -21,7 +21,7 @@ struct EvalConfig {
   std::string profile = "paper";   // the profile's name, written into every result
   std::uint64_t seed = 1;          // run seed (detector noise, agent tie-breaks, reasoner)
   std::string protocol = "paper";  // success protocol: paper, goat-official, objectnav
-  std::string agent = "stegnav";   // stegnav or frontier (no VLM baseline)
+  std::string agent = "stegnav";   // stegnav, frontier (no VLM baseline) or oracle (ground truth: an upper bound)
   sim::SimulatorConfig simulator;  // camera 1280x1280, HFOV 120, 1.5 m, tilt -30 (paper)
   double camera_pitch_deg = -30.0;  // the camera's tilt at the start of an episode
   sim::NavGridConfig nav;          // the simulator's navigable grid (GOAT's body: radius 0.17)

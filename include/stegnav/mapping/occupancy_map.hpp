@@ -18,6 +18,14 @@
 // the octree: the 2D map needs nothing above the body, and a level camera
 // looks above it with half its pixels. A drop in the floor (stairs down) is
 // not detected: its column reads free.
+//
+// Speed: beside the octree a private column cache keeps each column's 2D
+// state and a copy of every inserted voxel's log-odds, so grid() reads no
+// octree node and a frame's rays are deduplicated without hash sets; octree
+// updates are lazy (inner nodes and pruning are brought up to date every 32
+// frames and before leaf_count()). The result is the same as eager OctoMap
+// updates with a tree search per column (tests/mapping/occupancy_map_test.cpp
+// compares the two on rendered views).
 #include <cstddef>
 #include <memory>
 
@@ -51,6 +59,8 @@ struct IntegrateStats {
   size_t rays_cast = 0;       // rays left after the per-voxel endpoint deduplication
   size_t free_updates = 0;    // voxels updated as free
   size_t occupied_updates = 0;  // voxels updated as occupied
+  size_t unchanged_updates = 0;  // of those, voxels already clamped at the bound the update pushes
+                                 // towards (OctoMap leaves them as they are; no octree access)
 };
 
 // Not thread-safe (grid() updates a cache); one map per episode.
@@ -75,7 +85,7 @@ class OccupancyMap {
   OccupancyGrid2D grid(float floor_y_m) const;
 
   const OccupancyMapConfig& config() const { return config_; }
-  // Leaves in the octree (memory grows with it).
+  // Leaves in the octree after pruning (memory grows with it); prunes first.
   size_t leaf_count() const;
 
  private:
