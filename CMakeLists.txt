@@ -150,3 +150,6 @@ if(STEGNAV_BUILD_TESTS)
   add_executable(mapping_bench benchmarks/mapping_bench.cpp)
   target_link_libraries(mapping_bench PRIVATE stegnav_mapping stegnav_perception stegnav_sim stegnav_core)
 endif()
+
+# libFuzzer targets (STEGNAV_FUZZ=ON, clang): fuzz_<what>, docs/hardening.md
+include(cmake/Fuzz.cmake)

@@ -84,22 +84,22 @@ RULES = [
 ]
 # inclusive: share of samples with the function anywhere on the stack
 INCLUSIVE = [
-    ("Renderer/RayCaster (sim)", r"stegnav::sim::.*(Render|render)"),
+    ("Renderer/RayCaster (sim)", r"stegnav::sim::[^|]*(Render|render)"),
     ("OccupancyMap (mapping)", r"stegnav::mapping::OccupancyMap"),
     ("SceneGraph (mapping)", r"stegnav::mapping::SceneGraph"),
     ("GridPlanner (mapping)", r"stegnav::mapping::GridPlanner"),
-    ("frontiers (mapping)", r"stegnav::mapping::.*[Ff]rontier"),
+    ("frontiers (mapping)", r"stegnav::mapping::[^|]*[Ff]rontier"),
     ("simulated detector (perception)", r"stegnav::perception::SimulatedDetector"),
-    ("appearance features (perception)", r"stegnav::perception::.*(appearance|Appearance)"),
+    ("appearance features (perception)", r"stegnav::perception::[^|]*(appearance|Appearance)"),
     ("cv::resize", r"cv::resize"),
     ("offline reasoner (vlm)", r"stegnav::vlm::"),
     ("VlmClient (vlm)", r"stegnav::vlm::VlmClient"),
     ("StegnavAgent (agent)", r"stegnav::agent::StegnavAgent"),
     ("event graph (agent)", r"stegnav::agent::EventGraph"),
-    ("prompt rendering (agent)", r"stegnav::agent::.*[Pp]rompt"),
+    ("prompt rendering (agent)", r"stegnav::agent::[^|]*[Pp]rompt"),
     ("SimEmbodiment (eval)", r"stegnav::eval::SimEmbodiment"),
     ("geodesic / nav grid (sim)", r"stegnav::sim::(Geodesic|NavGrid|geodesic)"),
-    ("map pictures", r"stegnav::mapping::.*(picture|Picture)"),
+    ("map pictures", r"stegnav::mapping::[^|]*(picture|Picture)"),
     ("write traces / PNG", r"write_rgb_png|write_json_file|png_write"),
 ]
 
@@ -143,7 +143,7 @@ for frames in samples(sys.stdin):
     if bucket in ("appearance features", "image resizing (cv::resize)"):
         owner = next((short(s) for s, _ in frames if re.match(r"stegnav::(vlm|agent|eval)::", s)), "?")
         callers[(bucket, owner)] += 1
-    stack = " | ".join(s for s, _ in frames)
+    stack = " | ".join(s for s, _ in frames)  # patterns use [^|]* to stay inside one frame
     for name, pattern in INCLUSIVE:
         if re.search(pattern, stack):
             inclusive[name] += 1

@@ -15,6 +15,8 @@ packages=(
 # extra groups: deps.sh [extra ...]; see the README
 for extra in "$@"; do
   case "$extra" in
+    # scripts/fuzz.sh: clang and its libFuzzer / sanitizer runtimes
+    fuzz) packages+=(clang libclang-rt-14-dev) ;;
     *) packages+=("$extra") ;;
   esac
 done

@@ -39,7 +39,17 @@ SubtaskOutcome StegnavAgent::run_subtask(const Query& query, Embodiment& body) {
   short_term_.clear();
   reference_feature_.clear();
   if (!query.reference_image.empty()) {
-    reference_feature_ = perception::compute_appearance(query.reference_image, config_.scene_graph.appearance);
+    // the target's own pixels when the detector found its category in the
+    // goal image (the whole image is mostly background), else the whole image
+    const Detection* target = nullptr;
+    for (const Detection& d : query.reference_detections) {
+      if (d.category == query.category && (target == nullptr || d.confidence > target->confidence)) target = &d;
+    }
+    reference_feature_ =
+        target != nullptr
+            ? perception::compute_appearance(query.reference_image, target->box, &target->mask,
+                                             config_.scene_graph.appearance)
+            : perception::compute_appearance(query.reference_image, config_.scene_graph.appearance);
   }
   const int budget = step_budget(config_, episode_.scene_area_m2);
   int step = 0;

@@ -36,8 +36,19 @@ struct Job {
   size_t episode = 0;      // index in file->episodes
   std::string episode_dir;
   std::string mesh_path;
-  std::uint64_t index = 0;  // global index (noise keys)
+  std::uint64_t index = 0;  // the episode's noise key (episode_key)
 };
+
+// A stable 64-bit FNV-1a of the episode's name: its noise keys do not depend
+// on which other episodes the split holds.
+std::uint64_t episode_key(const dataset::GoatEpisode& e) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (char c : e.scene_id + "/" + e.episode_id.str()) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
 
 std::string trace_name(const dataset::GoatEpisode& e) {
   std::string name = fs::path(dataset::scene_file_of(e.scene_id)).stem().string() + "__" + e.episode_id.str();
@@ -99,7 +110,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
       if (options.first_episode_per_scene && scene_taken[episode.scene_id]) continue;
       scene_taken[episode.scene_id] = true;
       if (static_cast<int>(global % static_cast<std::uint64_t>(options.shard.count)) != options.shard.index) continue;
-      Job job{file, e, fs::path(path).parent_path().string(), "", global};
+      Job job{file, e, fs::path(path).parent_path().string(), "", episode_key(episode)};
       job.mesh_path = dataset::resolve_scene_mesh(options.scenes_dir, episode.scene_id);
       jobs.push_back(std::move(job));
       if (options.max_episodes > 0 && static_cast<int>(jobs.size()) >= options.max_episodes) break;

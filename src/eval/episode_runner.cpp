@@ -1,12 +1,14 @@
 #include "stegnav/eval/episode_runner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <limits>
 #include <set>
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
+#include "stegnav/dataset/camera_rotation.hpp"
 #include "stegnav/dataset/ids.hpp"
 #include "stegnav/eval/error_analysis.hpp"
 #include "stegnav/eval/oracle_agent.hpp"
@@ -58,6 +60,15 @@ SceneResources load_scene_resources(const std::string& mesh_path, const sim::Nav
   const Vec3f size = asset->bounds.size_m();
   r.area_m2 = static_cast<double>(size.x()) * size.z();
   return r;
+}
+
+Camera image_goal_camera(const dataset::ImageGoal& goal) {
+  Camera camera;
+  camera.intrinsics.width_px = goal.width_px;
+  camera.intrinsics.height_px = goal.height_px;
+  camera.intrinsics.hfov_deg = goal.hfov_deg;
+  camera.pose = dataset::camera_pose_of(goal.position_m, goal.rotation_xyzw);
+  return camera;
 }
 
 agent::Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
@@ -143,7 +154,13 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
         throw Error(cat(dataset::episode_context(file, episode), "subtask ", t,
                         ": no view point of the goal is reachable from the start"));
       }
-      const agent::Query query = make_query(file, episode, t, input.episode_dir);
+      agent::Query query = make_query(file, episode, t, input.episode_dir);
+      if (query.modality == agent::QueryModality::image) {
+        // the detector runs on the goal image too: re-render its camera
+        const dataset::ImageGoal& goal =
+            instances.front()->image_goals.at(static_cast<size_t>(episode.tasks[t].image_index));
+        query.reference_detections = body.detect_in(image_goal_camera(goal));
+      }
       evidence.instance_query = query.instance_specific();
       if (auto* oracle = dynamic_cast<OracleAgent*>(&agent)) oracle->prepare(&simulator, goals);
       outcome = agent.run_subtask(query, body);

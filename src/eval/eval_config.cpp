@@ -13,6 +13,9 @@ EvalConfig::EvalConfig() {
   simulator.body.sensor_height_m = 1.5;
   simulator.render.threads = 1;
   nav.agent_radius_m = 0.17;  // GOAT-Bench's body
+  // mapping keeps pace with rendering: at 1280x1280 every 20th pixel samples
+  // the frame as densely as every 4th at 256x256 (docs/mapping.md)
+  stegnav.occupancy.pixel_stride = 20;
 }
 
 EvalConfig read_eval_config(const nlohmann::json& json, const std::string& source) {
@@ -136,6 +139,7 @@ nlohmann::json to_json(const EvalConfig& c) {
         {"frontier_horizon_m", s.frontier_horizon_m},
         {"verify_last_steps", s.verify_last_steps},
         {"occupancy_resolution_m", s.occupancy.resolution_m},
+        {"occupancy_pixel_stride", s.occupancy.pixel_stride},
         {"frontier_min_cells", s.frontiers.min_cells},
         {"frontier_max_span_deg", s.frontiers.max_span_deg},
         {"frontier_gain_dilation_m", s.frontiers.gain_dilation_m},

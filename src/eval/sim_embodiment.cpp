@@ -61,6 +61,18 @@ View SimEmbodiment::make_view(const Camera& camera, const sim::Frame& frame, std
   return view;
 }
 
+std::vector<Detection> SimEmbodiment::detect_in(const Camera& camera) {
+  sim::Frame frame;
+  look_renderer_->render(camera, &frame);
+  perception::DetectorInput input;
+  input.rgb = &frame.rgb;
+  input.depth = &frame.depth;
+  input.instance = &frame.instance;
+  input.instance_category = instance_category_;
+  input.noise = perception::NoiseKey{seed_, episode_index_, 0xFFFFFFFFu, 0};
+  return detector_->detect(input);
+}
+
 Observation SimEmbodiment::look_around(int count, double spacing_deg) {
   STEGNAV_CHECK(count >= 1, "look_around needs at least one view");
   Observation obs;

@@ -2,8 +2,10 @@
 // scripts of scripts/slurm/ driven by a stand-in `sbatch`: on one generated
 // house with two GOAT episodes, two shards merged must give the single run's
 // lines and summary (everything but the clock). The frontier baseline runs
-// here (about 8 s a run on the 2-core machine; STEGNav with the offline
-// reasoner takes about 30 s a run, which would make these tests minutes long).
+// here: the whole split took 17 s with it and 57 s with STEGNav and the
+// offline reasoner (2-core machine, load 6), and each test runs the split
+// twice (whole, then in two shards). STEGNav's shards were checked the same
+// way by hand.
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -41,7 +41,13 @@ TEST_CASE("eval config: the default profile lowers only the resolution", "[eval]
   CHECK(def.profile == "default");
   CHECK(def.simulator.camera.width_px == 256);
   CHECK(def.simulator.camera.hfov_deg == 120.0);
-  CHECK(to_json(def).at("agent_config") == to_json(paper).at("agent_config"));
+  nlohmann::json def_agent = to_json(def).at("agent_config");
+  nlohmann::json paper_agent = to_json(paper).at("agent_config");
+  CHECK(def_agent.at("occupancy_pixel_stride") == 4);  // the same density at a fifth of the side
+  CHECK(paper_agent.at("occupancy_pixel_stride") == 20);
+  def_agent.erase("occupancy_pixel_stride");
+  paper_agent.erase("occupancy_pixel_stride");
+  CHECK(def_agent == paper_agent);
   const EvalConfig hm3d = read_eval_config_file(test::source_dir() + "/configs/paper_objectnav.json");
   CHECK(hm3d.protocol == "objectnav");
   CHECK(hm3d.stegnav.frontier_horizon_m == 1.8);

@@ -4,6 +4,9 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
+#include "stegnav/core/detection.hpp"
 #include "stegnav/core/image.hpp"
 
 namespace stegnav::agent {
@@ -19,6 +22,9 @@ struct Query {
   std::string category;      // target category, e.g. "chair"
   std::string description;   // language query (description modality), else empty
   RgbImage reference_image;  // goal image (image modality), else empty
+  // the detector's output on the goal image (what the robot's own detector
+  // finds in it), most confident first; empty when none was run
+  std::vector<Detection> reference_detections;
 
   // The <QUESTION> of the prompts (docs/event_graph.md): "Can you find the
   // chair?", "... the chair exactly described as: \"...\"?", "... the chair

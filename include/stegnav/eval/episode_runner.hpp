@@ -49,7 +49,7 @@ struct EpisodeInput {
   const dataset::GoatFile* file = nullptr;
   const dataset::GoatEpisode* episode = nullptr;
   std::string episode_dir;        // folder of the episode file (image goals are relative to it)
-  std::uint64_t episode_index = 0;  // global index in the run (noise keys)
+  std::uint64_t episode_index = 0;  // the episode's noise key (a hash of scene and episode id)
 };
 
 struct EpisodeRun {
@@ -63,6 +63,9 @@ struct EpisodeRun {
 // records it against the episode.
 EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& input, agent::NavigationAgent& agent,
                             vlm::VlmClient* client, const EpisodeSettings& settings);
+
+// The camera an image goal was rendered from.
+Camera image_goal_camera(const dataset::ImageGoal& goal);
 
 // The agent's query for subtask `task` (reads an image goal's PNG).
 agent::Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,

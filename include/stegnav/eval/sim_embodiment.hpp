@@ -36,6 +36,10 @@ class SimEmbodiment : public agent::Embodiment {
   Observation execute(Action action) override;
   int actions_left() const override { return config_.max_actions - actions_; }
 
+  // The detector's output on an image rendered from `camera` (a goal image's
+  // camera): what the robot's detector would find in the reference image.
+  std::vector<Detection> detect_in(const Camera& camera);
+
   // A new subtask: the action count starts again.
   void begin_subtask();
   int actions() const { return actions_; }  // spent in this subtask

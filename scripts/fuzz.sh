@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (cmake -DSTEGNAV_FUZZ=ON, clang, ASan+UBSan)
+# into build-fuzz/ and runs each on its seed corpus tests/fuzz/corpus/<what>/.
+#   scripts/fuzz.sh [what ...]    default: every target (fuzz_<what>)
+#   FUZZ_SECONDS=N                time per target (default 20: CI's short run)
+#   FUZZ_RUNS=N                   executions per target instead of a time
+#   JOBS=N                        build jobs (default 2)
+# Inputs found to add coverage go to build-fuzz/corpus/<what>/ (the seeds in
+# the source tree stay as they are). A crash, leak, timeout or sanitizer
+# report leaves its input in build-fuzz/artifacts/<what>/ and fails the script.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/build-fuzz"
+jobs="${JOBS:-2}"
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  targets=(goat_episode objectnav_episode semantic_txt properties vlm_replies openai_response config)
+fi
+"$root/scripts/deps.sh" fuzz
+
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSTEGNAV_FUZZ=ON -DSTEGNAV_BUILD_TESTS=OFF "${launcher[@]}" >/dev/null
+cmake --build "$build" -j "$jobs" --target "${targets[@]/#/fuzz_}"
+
+if [ -n "${FUZZ_RUNS:-}" ]; then
+  limit=(-runs="$FUZZ_RUNS")
+else
+  limit=(-max_total_time="${FUZZ_SECONDS:-20}")
+fi
+export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+status=0
+for what in "${targets[@]}"; do
+  mkdir -p "$build/corpus/$what" "$build/artifacts/$what"
+  log="$build/fuzz_$what.log"
+  start=$(date +%s%N)
+  result=0
+  "$build/fuzz_$what" "${limit[@]}" -max_len=4096 -timeout=10 -print_final_stats=1 \
+    -artifact_prefix="$build/artifacts/$what/" \
+    "$build/corpus/$what" "$root/tests/fuzz/corpus/$what" >"$log" 2>&1 || result=$?
+  tenths=$(( ($(date +%s%N) - start) / 100000000 ))
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  final=$(grep -E '^#[0-9]+' "$log" | tail -1)
+  printf 'fuzz_%s: %s executions in %d.%d s, exit %d: %s\n' "$what" "${runs:-?}" $((tenths / 10)) $((tenths % 10)) "$result" "$final"
+  if [ "$result" -ne 0 ]; then
+    status=1
+    echo "fuzz_$what failed; the report (from $log):" >&2
+    grep -E -A30 'ERROR: |runtime error|fuzz postcondition|deadly signal|uncaught|terminate' "$log" | head -60 >&2 || true
+  fi
+done
+exit $status
