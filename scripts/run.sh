@@ -20,14 +20,22 @@ first_scene="$(ls -d scenes/val/*/ | head -n 1)"
 mkdir -p results
 "$stegnav" scene-sheet "$first_scene" --out results/scene_sheet.png
 
-# the evaluation: resumable, so a second run.sh carries on where one stopped
-run_dir=results/stegnav_default
-resume=()
-[ -f "$run_dir/manifest.json" ] && resume=(--resume)
-"$stegnav" eval --config configs/default.json --scenes scenes --episodes episodes/goat_small \
-  --out "$run_dir" "${resume[@]}"
-if "$stegnav" tables --help >/dev/null 2>&1; then
-  "$stegnav" tables "$run_dir" --out results/tables
-fi
+# the evaluation: STEGNav (full) and the two baselines, each resumable, so a
+# second run.sh carries on where one stopped
+evaluate() {
+  local run_dir="$1"
+  shift
+  local resume=()
+  [ -f "$run_dir/manifest.json" ] && resume=(--resume)
+  "$stegnav" eval --config configs/default.json --scenes scenes --episodes episodes/goat_small \
+    --out "$run_dir" --threads 2 "${resume[@]}" "$@"
+}
+evaluate results/stegnav_default
+evaluate results/frontier_default --agent frontier
+evaluate results/oracle_default --agent oracle
+"$stegnav" tables results/stegnav_default results/frontier_default results/oracle_default --out results/tables
+cat results/tables/main_results.md
+echo
+cat results/tables/errors.md
 echo "run.sh: split in scenes/val and episodes/goat_small; contact sheet results/scene_sheet.png;"
-echo "run.sh: run folder $run_dir (summary.json, subtasks.jsonl, traces/)"
+echo "run.sh: run folders results/{stegnav,frontier,oracle}_default; tables in results/tables"

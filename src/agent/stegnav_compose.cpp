@@ -47,7 +47,15 @@ ComposedStep StegnavAgent::compose(const Query& query, const std::vector<Grounde
     const StepViews& latest = steps.back();
     const int views = std::min<int>(static_cast<int>(latest.views.size()), config_.max_evidence_views);
     for (int v = 0; v < views; ++v) {
-      g.images.push_back(EvidenceImage{cat("step ", latest.step, " view ", v), latest.views[static_cast<size_t>(v)].rgb});
+      // the caption names what the detector found in the view (the robot's own perception)
+      const View& view = latest.views[static_cast<size_t>(v)];
+      std::string caption = cat("step ", latest.step, " view ", v);
+      std::set<std::string> seen;
+      for (const Detection& d : view.detections) {
+        if (!seen.insert(d.category).second) continue;
+        caption += (seen.size() == 1 ? ": detector sees " : ", ") + d.category;
+      }
+      g.images.push_back(EvidenceImage{caption, view.rgb});
       out.view_of_image[static_cast<int>(g.images.size())] = {static_cast<int>(steps.size()) - 1, v};
     }
   }

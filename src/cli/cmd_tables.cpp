@@ -5,11 +5,12 @@
 #include "cli/commands.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/eval/tables.hpp"
+#include "stegnav/eval/trajectory_map.hpp"
 
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"HELP(usage: stegnav tables RUN_DIR... [--sweep SWEEP_DIR] --out DIR
+constexpr const char* kHelp = R"HELP(usage: stegnav tables RUN_DIR... [--sweep SWEEP_DIR] [--trajectories N] --out DIR
 
 Regenerates the paper's tables from result files only (each run folder's
 manifest.json, subtasks.jsonl and episodes.jsonl; summaries are recomputed):
@@ -21,10 +22,15 @@ manifest.json, subtasks.jsonl and episodes.jsonl; summaries are recomputed):
 each as DIR/<name>.csv, .md and .tex (booktabs), plus DIR/errors.png and
 DIR/sr_spl.png. A table without runs is not written. The paper's own figures
 are rows labelled "paper (reported)". The Markdown is printed to stdout.
-See docs/evaluation.md.
+For each RUN_DIR with traces/, bird's-eye trajectory maps of chosen subtasks
+(the first success, the first failure of each error category) go to
+DIR/trajectories/<run folder>/<scene>__<episode>_<index>.png; they need the
+run's scenes (its manifest's scenes_dir), and are skipped with a warning
+without them. See docs/evaluation.md.
 
 options:
   --sweep SWEEP_DIR   a stegnav sweep folder (sweep.json and one run folder a config)
+  --trajectories N    trajectory maps a run, at most (default 6; 0 = none)
   --out DIR           folder for the tables (created when missing)
 )HELP";
 
@@ -38,6 +44,8 @@ int run_tables(const Arguments& arguments) {
   }
   const std::string sweep = args.value("--sweep").value_or("");
   const std::string out = args.required("--out");
+  const int trajectories = args.integer("--trajectories", static_cast<int>(eval::kDefaultTrajectoryMaps));
+  if (trajectories < 0) throw Error(cat("stegnav tables: --trajectories = ", trajectories, ": must be >= 0"));
   const std::vector<std::string> runs = args.positionals();
   args.finish();
   if (runs.empty() && sweep.empty()) {
@@ -46,6 +54,13 @@ int run_tables(const Arguments& arguments) {
   const eval::TablesOutput output = eval::write_tables(runs, sweep, out);
   std::printf("%s", output.markdown.c_str());
   std::fprintf(stderr, "tables: wrote %zu files to %s\n", output.files.size(), out.c_str());
+  // the maps need traces and scenes, not only result files: a run without them only warns
+  const eval::TrajectoryMapsOutput maps =
+      eval::write_trajectory_maps(runs, out, static_cast<size_t>(trajectories));
+  for (const std::string& warning : maps.warnings) std::fprintf(stderr, "tables: warning: %s\n", warning.c_str());
+  if (!maps.files.empty()) {
+    std::fprintf(stderr, "tables: wrote %zu trajectory maps to %s/trajectories\n", maps.files.size(), out.c_str());
+  }
   return 0;
 }
 

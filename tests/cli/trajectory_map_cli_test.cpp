@@ -1,0 +1,193 @@
+// `stegnav tables` draws bird's-eye trajectory maps of chosen subtasks from a
+// run's traces: a generated house, one GOAT episode, the frontier baseline.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "stegnav/core/image_io.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace stegnav::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+CommandResult stegnav_in_source(const std::string& arguments) {
+  return run_command("cd " + shell_quote(source_dir()) + " && " + shell_quote(stegnav_binary()) + " " + arguments);
+}
+
+std::vector<nlohmann::json> jsonl(const std::string& path) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
+  }
+  return lines;
+}
+
+// one house, one episode and a frontier run on it, made once for this file
+const std::string& run_dir() {
+  static TempDir dir("stegnav-trajectory-cli");
+  static bool made = false;
+  if (!made) {
+    const std::string root = dir.root();
+    const CommandResult scenes = stegnav_in_source("gen-scenes --out " + shell_quote(root) +
+                                                   " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
+    INFO(scenes.stderr_text);
+    REQUIRE(scenes.exit_code == 0);
+    const CommandResult episodes = stegnav_in_source("gen-episodes --scenes " + shell_quote(root + "/scenes/val") +
+                                                     " --out " + shell_quote(root + "/episodes") +
+                                                     " --kind goat --episodes-per-scene 1 --seed 3");
+    INFO(episodes.stderr_text);
+    REQUIRE(episodes.exit_code == 0);
+    const CommandResult eval = stegnav_in_source(
+        "eval --config configs/default.json --agent frontier --max-episodes 1 --threads 1 --scenes " +
+        shell_quote(root + "/scenes") + " --episodes " + shell_quote(root + "/episodes") + " --out " +
+        shell_quote(root + "/run"));
+    INFO(eval.stderr_text);
+    REQUIRE(eval.exit_code == 0);
+    made = true;
+  }
+  static const std::string run = dir.root() + "/run";
+  return run;
+}
+
+// the trace file stem of each (scene, episode), from the traces themselves
+std::map<std::pair<std::string, std::string>, std::string> trace_stems(const std::string& run) {
+  std::map<std::pair<std::string, std::string>, std::string> stems;
+  for (const fs::directory_entry& entry : fs::directory_iterator(run + "/traces")) {
+    if (entry.path().extension() != ".json") continue;
+    const nlohmann::json trace = nlohmann::json::parse(std::ifstream(entry.path()));
+    stems[{trace.at("scene").get<std::string>(), trace.at("episode").get<std::string>()}] = entry.path().stem().string();
+  }
+  return stems;
+}
+
+// the maps the issue asks for: the first success, the first failure of each category, at most 6
+std::set<std::string> expected_maps(const std::string& run) {
+  const auto stems = trace_stems(run);
+  std::set<std::string> names;
+  bool success_seen = false;
+  std::set<std::string> categories_seen;
+  for (const nlohmann::json& line : jsonl(run + "/subtasks.jsonl")) {
+    if (names.size() == 6) break;
+    const bool success = line.at("success").get<bool>();
+    const std::string category = line.at("error_category").get<std::string>();
+    const bool first = success ? !success_seen : categories_seen.insert(category).second;
+    success_seen |= success;
+    if (!first) continue;
+    const auto stem = stems.find({line.at("scene").get<std::string>(), line.at("episode").get<std::string>()});
+    REQUIRE(stem != stems.end());
+    names.insert(stem->second + "_" + std::to_string(line.at("index").get<int>()) + ".png");
+  }
+  return names;
+}
+
+std::set<std::string> pngs_in(const std::string& folder) {
+  std::set<std::string> names;
+  if (!fs::is_directory(folder)) return names;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
+  return names;
+}
+
+// pixels of a strong colour: the path's blue, the targets' red
+struct ColourCounts {
+  size_t blue = 0, red = 0;
+};
+ColourCounts count_colours(const RgbImage& image) {
+  ColourCounts counts;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const int r = image.at(x, y, 0), g = image.at(x, y, 1), b = image.at(x, y, 2);
+      counts.blue += b > 180 && r < 80 && g < 110;
+      counts.red += r > 180 && g < 60 && b < 60;
+    }
+  }
+  return counts;
+}
+
+}  // namespace
+
+TEST_CASE("trajectory maps cli: tables draws the chosen subtasks with path and targets", "[cli]") {
+  const std::string run = run_dir();
+  TempDir out_dir("stegnav-trajectory-out");
+  const std::string out = out_dir.root() + "/tables";
+  const CommandResult tables = stegnav_in_source("tables " + shell_quote(run) + " --out " + shell_quote(out));
+  INFO(tables.stderr_text);
+  REQUIRE(tables.exit_code == 0);
+  CHECK(tables.stderr_text.find("warning") == std::string::npos);
+
+  const std::set<std::string> expected = expected_maps(run);
+  REQUIRE(!expected.empty());
+  const std::string folder = out + "/trajectories/run";
+  CHECK(pngs_in(folder) == expected);
+  for (const std::string& name : expected) {
+    INFO(name);
+    const RgbImage image = read_rgb_image(folder + "/" + name);
+    // a few metres of house at 40 px a metre, with the title and legend
+    CHECK(image.width() >= 200);
+    CHECK(image.width() <= 4000);
+    CHECK(image.height() >= 200);
+    CHECK(image.height() <= 4000);
+    const ColourCounts colours = count_colours(image);
+    CHECK(colours.blue > 20);
+    CHECK(colours.red > 10);
+  }
+}
+
+TEST_CASE("trajectory maps cli: --trajectories limits the maps and 0 draws none", "[cli]") {
+  const std::string run = run_dir();
+  TempDir out_dir("stegnav-trajectory-limit");
+  const CommandResult one = stegnav_in_source("tables " + shell_quote(run) + " --trajectories 1 --out " +
+                                              shell_quote(out_dir.path("one")));
+  INFO(one.stderr_text);
+  REQUIRE(one.exit_code == 0);
+  const std::set<std::string> expected = expected_maps(run);
+  REQUIRE(!expected.empty());
+  const std::set<std::string> drawn = pngs_in(out_dir.path("one") + "/trajectories/run");
+  REQUIRE(drawn.size() == 1);
+  CHECK(expected.count(*drawn.begin()) == 1);
+
+  const CommandResult none = stegnav_in_source("tables " + shell_quote(run) + " --trajectories 0 --out " +
+                                               shell_quote(out_dir.path("none")));
+  REQUIRE(none.exit_code == 0);
+  CHECK(fs::is_regular_file(out_dir.path("none") + "/main_results.csv"));
+  CHECK(!fs::exists(out_dir.path("none") + "/trajectories"));
+
+  const CommandResult negative = stegnav_in_source("tables " + shell_quote(run) + " --trajectories -1 --out " +
+                                                   shell_quote(out_dir.path("bad")));
+  CHECK(negative.exit_code == 1);
+  CHECK(negative.stderr_text.find("--trajectories = -1") != std::string::npos);
+}
+
+TEST_CASE("trajectory maps cli: a run without traces warns once and still gets its tables", "[cli]") {
+  const std::string run = run_dir();
+  TempDir copy_dir("stegnav-trajectory-notraces");
+  const std::string bare = copy_dir.path("bare");
+  fs::create_directories(bare);
+  for (const char* file : {"manifest.json", "subtasks.jsonl", "episodes.jsonl"}) {
+    fs::copy_file(run + "/" + file, bare + "/" + file);
+  }
+  const CommandResult tables =
+      stegnav_in_source("tables " + shell_quote(bare) + " --out " + shell_quote(copy_dir.path("out")));
+  INFO(tables.stderr_text);
+  REQUIRE(tables.exit_code == 0);
+  CHECK(fs::is_regular_file(copy_dir.path("out") + "/main_results.csv"));
+  CHECK(!fs::exists(copy_dir.path("out") + "/trajectories"));
+  const std::string& text = tables.stderr_text;
+  size_t warning_lines = 0;
+  for (size_t at = text.find("warning"); at != std::string::npos; at = text.find("warning", at + 1)) ++warning_lines;
+  CHECK(warning_lines == 1);
+  CHECK(text.find("no traces/") != std::string::npos);
+}
+
+}  // namespace stegnav::test
