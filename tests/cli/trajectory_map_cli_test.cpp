@@ -99,13 +99,14 @@ std::set<std::string> pngs_in(const std::string& folder) {
   return names;
 }
 
-// pixels of a strong colour: the path's blue, the targets' red
+// pixels of a strong colour, the path's blue and the targets' red, on the map
+// itself: below the 46 px title, above the 24 px legend (which shows both)
 struct ColourCounts {
   size_t blue = 0, red = 0;
 };
 ColourCounts count_colours(const RgbImage& image) {
   ColourCounts counts;
-  for (int y = 0; y < image.height(); ++y) {
+  for (int y = 46; y < image.height() - 24; ++y) {
     for (int x = 0; x < image.width(); ++x) {
       const int r = image.at(x, y, 0), g = image.at(x, y, 1), b = image.at(x, y, 2);
       counts.blue += b > 180 && r < 80 && g < 110;
