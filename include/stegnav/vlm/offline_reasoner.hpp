@@ -65,7 +65,7 @@ struct OfflineNavigationWeights {
 struct OfflineVerificationWeights {
   double max_distance_m = 1.5;     // the target must be seen at most this far (median depth, metres)
   double min_confidence = 0.3;     // detector confidence needed
-  double image_similarity = 0.75;  // image queries: view-to-reference similarity needed
+  double image_similarity = 0.5;   // image queries: whole view-to-reference similarity needed (docs/vlm.md)
   double colour_share = 0.15;      // description queries: share of the view's centre in the colour
 };
 
