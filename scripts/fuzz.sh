@@ -41,7 +41,7 @@ for what in "${targets[@]}"; do
     "$build/corpus/$what" "$root/tests/fuzz/corpus/$what" >"$log" 2>&1 || result=$?
   tenths=$(( ($(date +%s%N) - start) / 100000000 ))
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  final=$(grep -E '^#[0-9]+' "$log" | tail -1)
+  final=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
   printf 'fuzz_%s: %s executions in %d.%d s, exit %d: %s\n' "$what" "${runs:-?}" $((tenths / 10)) $((tenths % 10)) "$result" "$final"
   if [ "$result" -ne 0 ]; then
     status=1
