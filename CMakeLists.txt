@@ -134,6 +134,11 @@ if(STEGNAV_BUILD_TESTS)
   stegnav_stage_tests(agent stegnav_agent)
   stegnav_stage_tests(eval stegnav_eval)
   stegnav_stage_tests(cli stegnav_sim)
+  # whole-system tests driven by scripts, one tests/system/<what>.cmake each
+  file(GLOB stegnav_system_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/system/*.cmake)
+  foreach(system_test ${stegnav_system_tests})
+    include(${system_test})
+  endforeach()
   add_test(NAME "architecture: agent, mapping and vlm use no ground-truth stage"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering.sh)
   if(TARGET test_cli)

@@ -17,6 +17,10 @@ for extra in "$@"; do
   case "$extra" in
     # scripts/fuzz.sh: clang and its libFuzzer / sanitizer runtimes
     fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    # the report's browser test (tests/system/report_browser*): headless Chromium driven over WebDriver
+    browser) packages+=(chromium chromium-driver python3-selenium) ;;
+    # the one-node Slurm cluster test (tests/system/slurm*)
+    slurm) packages+=(slurm-wlm munge) ;;
     *) packages+=("$extra") ;;
   esac
 done

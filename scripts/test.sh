@@ -2,7 +2,8 @@
 # Installs what is missing, builds, and runs the whole test suite through ctest.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-"$root/scripts/deps.sh"
+# the suite includes the report's browser test and a one-node Slurm cluster
+"$root/scripts/deps.sh" browser slurm
 "$root/scripts/build.sh"
 cd "$root/build"
 ctest --output-on-failure -j "${STEGNAV_TEST_JOBS:-2}" --timeout 900

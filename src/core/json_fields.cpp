@@ -17,6 +17,9 @@ nlohmann::json read_json_file(const std::string& path) {
     return nlohmann::json::parse(text.str());
   } catch (const nlohmann::json::parse_error& e) {
     throw Error(cat(path, ": invalid JSON at byte ", e.byte, ": ", e.what()));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // a number beyond a double (nlohmann's error 406, e.g. 1e999)
+    throw Error(cat(path, ": invalid JSON: ", e.what()));
   }
 }
 

@@ -66,7 +66,8 @@ std::vector<float> ActionPlanner::distance_to_goals(const std::vector<std::uint8
     if (goal[n]) queue.push({distance[n] = 0.0f, n});
   }
   while (!queue.empty()) {
-    const auto [d, n] = queue.top();
+    const float d = queue.top().first;
+    const sim::NavNodeId n = queue.top().second;
     queue.pop();
     if (d > distance[n]) continue;
     grid_.for_each_neighbor(n, [&](sim::NavNodeId m, double step_m) {

@@ -1,6 +1,7 @@
 #include "dataset/json_node.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace stegnav::dataset {
 namespace {
@@ -82,8 +83,14 @@ std::string JsonNode::string() const {
 
 Vec3f JsonNode::vec3() const {
   expect_size(3);
-  return Vec3f(static_cast<float>(element(0).number()), static_cast<float>(element(1).number()),
-               static_cast<float>(element(2).number()));
+  Vec3f v;
+  for (size_t i = 0; i < 3; ++i) {
+    const double value = element(i).number();
+    // beyond a float the conversion is undefined (in practice an infinite position)
+    if (std::abs(value) > std::numeric_limits<float>::max()) element(i).fail("out of the range of a 32-bit float");
+    v[static_cast<Eigen::Index>(i)] = static_cast<float>(value);
+  }
+  return v;
 }
 
 QuatXyzw JsonNode::quat() const {

@@ -50,6 +50,8 @@ JsonLines read_json_lines(const std::string& path) {
         break;
       }
       throw Error(cat(path, ":", line_number, ": not a JSON line (", e.what(), ")"));
+    } catch (const nlohmann::json::out_of_range& e) {
+      throw Error(cat(path, ":", line_number, ": not a JSON line (", e.what(), ")"));
     }
     out.lines.push_back(line);
     out.values.push_back(std::move(value));

@@ -86,6 +86,9 @@ ChatCompletion parse_chat_completion(const std::string& body, const std::string&
     reply = json::parse(body);
   } catch (const json::parse_error& e) {
     throw Error(cat(what, ": malformed reply JSON at byte ", e.byte, " (", body.size(), " bytes)"));
+  } catch (const json::out_of_range& e) {
+    // a number beyond a double (nlohmann's error 406, e.g. 1e999)
+    throw Error(cat(what, ": malformed reply JSON: ", e.what()));
   }
   if (!reply.is_object()) throw Error(cat(what, ": reply is not a JSON object"));
   if (reply.contains("error")) throw Error(cat(what, ": error reply: ", error_summary(body)));

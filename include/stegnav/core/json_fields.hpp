@@ -5,8 +5,11 @@
 //   "configs/eval.json: camera.hfov_deg = 0: must be in (0, 180)".
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <string>
+#include <type_traits>
 
 #include "stegnav/core/error.hpp"
 
@@ -28,6 +31,22 @@ class JsonFields {
   void read(const char* key, T* value) {
     const nlohmann::json* field = take(key);
     if (field == nullptr) return;
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      // nlohmann's get<T>() would truncate 2.5, wrap 2^40 and convert 1e10
+      // with undefined behaviour: only integers that T holds are read
+      if (!field->is_number_integer()) {
+        throw Error(cat(where(key), ": expected ", type_name<T>(), ", got ", field->dump()));
+      }
+      const bool fits = field->is_number_unsigned()
+                            ? field->get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                            : field->get<std::int64_t>() >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+                                  (std::is_unsigned_v<T> ||
+                                   field->get<std::int64_t>() <= static_cast<std::int64_t>(std::numeric_limits<T>::max()));
+      if (!fits) {
+        throw Error(cat(where(key), " = ", field->dump(), ": out of range [", +std::numeric_limits<T>::min(), ", ",
+                        +std::numeric_limits<T>::max(), "]"));
+      }
+    }
     try {
       *value = field->get<T>();
     } catch (const nlohmann::json::exception&) {
