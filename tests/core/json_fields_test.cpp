@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+
 #include "stegnav/core/json_fields.hpp"
 
 using namespace stegnav;
@@ -61,4 +65,35 @@ TEST_CASE("a field of the wrong type is an error naming it", "[core]") {
 
 TEST_CASE("reading a missing or malformed JSON file names it", "[core]") {
   CHECK_THROWS_WITH(read_json_file("/nonexistent/eval.json"), "/nonexistent/eval.json: cannot open file");
+}
+
+TEST_CASE("an integer field takes only integers that fit", "[core]") {
+  // nlohmann's get<int>() would truncate 2.5, read true as 1 and convert 1e10
+  // with undefined behaviour (found by fuzz_config)
+  TopConfig config;
+  CHECK_THROWS_WITH(config.load(nlohmann::json::parse(R"({"camera": {"width": 2.5}})"), "eval.json"),
+                    "eval.json: camera.width: expected an integer, got 2.5");
+  CHECK_THROWS_WITH(config.load(nlohmann::json::parse(R"({"camera": {"width": 1e10}})"), "eval.json"),
+                    Catch::StartsWith("eval.json: camera.width: expected an integer, got 1"));
+  CHECK_THROWS_WITH(config.load(nlohmann::json::parse(R"({"camera": {"width": true}})"), "eval.json"),
+                    "eval.json: camera.width: expected an integer, got true");
+  CHECK_THROWS_WITH(config.load(nlohmann::json::parse(R"({"camera": {"width": 4294967297}})"), "eval.json"),
+                    Catch::StartsWith("eval.json: camera.width = 4294967297: out of range [-2147483648, 2147483647]"));
+  std::uint64_t seed = 7;
+  const nlohmann::json negative = nlohmann::json::parse(R"({"seed": -1})");
+  JsonFields fields(negative, "run.json");
+  CHECK_THROWS_WITH(fields.read("seed", &seed), Catch::StartsWith("run.json: seed = -1: out of range [0, "));
+  CHECK(seed == 7);
+  config.load(nlohmann::json::parse(R"({"camera": {"width": 640}})"), "eval.json");
+  CHECK(config.camera.width == 640);
+}
+
+TEST_CASE("a number beyond a double in a JSON file is an error naming the file", "[core]") {
+  const std::string path = "json_fields_test_overflow.json";
+  {
+    std::ofstream out(path);
+    out << R"({"threads": 1e999})";
+  }
+  CHECK_THROWS_WITH(read_json_file(path), Catch::StartsWith(path + ": invalid JSON"));
+  std::remove(path.c_str());
 }
