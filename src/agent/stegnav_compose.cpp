@@ -99,10 +99,11 @@ ComposedStep StegnavAgent::compose(const Query& query, const std::vector<Grounde
   for (const GroundedNode& gn : grounded) add_object(gn.id, &gn);
 
   // frontier rows
-  int frontier_label = 0;
+  // labelled by the map's frontier ids, which persist across map updates
+  // (mapping/frontiers.hpp): the recent events name the same frontiers
   for (const mapping::Frontier& f : world_->frontiers()) {
     FrontierRow row;
-    row.id = ++frontier_label;
+    row.id = f.id.value;
     row.position_xz = f.center_xz_m;
     if (config_.ablation.ofg) {
       row.navigation = true;

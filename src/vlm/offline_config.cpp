@@ -57,6 +57,7 @@ void visit_fields(W& w, F f) {
     f("frontier_cost_per_m", w.frontier_cost_per_m, Range::non_negative);
     f("visited_penalty", w.visited_penalty, Range::non_negative);
     f("recent_penalty", w.recent_penalty, Range::non_negative);
+    f("continue_bonus", w.continue_bonus, Range::non_negative);
     f("semantic", w.semantic, Range::non_negative);
   } else if constexpr (std::is_same_v<std::decay_t<W>, OfflineVerificationWeights>) {
     f("max_distance_m", w.max_distance_m, Range::positive);

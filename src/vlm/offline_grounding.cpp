@@ -121,9 +121,9 @@ std::string answer_grounding(const PromptText& prompt, const Context& context) {
   std::vector<double> sim(candidates.size(), 0.0);
   double best = 0.0;
   if (reference != nullptr && !description) {
-    const Feature ref = appearance(*reference);
+    const ReferenceWindows ref = reference_windows(*reference);
     for (size_t i = 0; i < candidates.size(); ++i) {
-      if (candidates[i].view != nullptr) sim[i] = similarity(ref, appearance(*candidates[i].view));
+      if (candidates[i].view != nullptr) sim[i] = located_similarity(ref, *candidates[i].view);
       best = std::max(best, sim[i]);
     }
   }

@@ -64,6 +64,15 @@ double similarity(const Feature& a, const Feature& b) {
   return std::clamp(static_cast<double>(perception::cosine_similarity(a, b)), 0.0, 1.0);
 }
 
+ReferenceWindows reference_windows(const RgbImage& reference) {
+  return ReferenceWindows{perception::window_features(reference)};
+}
+
+double located_similarity(const ReferenceWindows& reference, const RgbImage& view) {
+  const Feature candidate = appearance(view);
+  return std::clamp(static_cast<double>(perception::best_window_similarity(reference.windows, candidate)), 0.0, 1.0);
+}
+
 double ColourReading::share_of(const std::string& name) const {
   const auto it = share.find(name);
   return it == share.end() ? 0.0 : it->second;

@@ -18,6 +18,17 @@ Feature appearance(const RgbImage& image);
 // Cosine similarity in [0, 1] (0 when either feature is all zero).
 double similarity(const Feature& a, const Feature& b);
 
+// A reference image searched for an object: the features of the whole image
+// and of windows laid over it (perception::window_features), so that an
+// object's crop is compared with the part of the reference that shows it,
+// not with the whole scene around it (docs/vlm.md, "Offline reasoner").
+struct ReferenceWindows {
+  std::vector<Feature> windows;
+};
+ReferenceWindows reference_windows(const RgbImage& reference);
+// The best similarity of the crop `view` to a window of the reference, in [0, 1].
+double located_similarity(const ReferenceWindows& reference, const RgbImage& view);
+
 // The colours of the central box (side centre_fraction of the image's),
 // pixels named by the priors' HSV rules. When the most common name is also
 // the border's (the background around an object) and another name holds at

@@ -23,6 +23,7 @@ struct Goal {
   DescriptionFacts facts;
   const RgbImage* reference = nullptr;
   std::optional<Feature> reference_feature;
+  std::optional<ReferenceWindows> reference_windows;  // for object crops
 };
 
 Goal read_goal(const PromptText& prompt, const EventGraph& graph, const Context& context) {
@@ -44,7 +45,10 @@ Goal read_goal(const PromptText& prompt, const EventGraph& graph, const Context&
   if (graph.modality == "image") goal.modality = Modality::image;
   if (graph.modality == "description" || graph.modality == "language") goal.modality = Modality::description;
   goal.facts = read_description(facts.description, context.priors.colour_names());
-  if (goal.reference != nullptr) goal.reference_feature = appearance(*goal.reference);
+  if (goal.reference != nullptr) {
+    goal.reference_feature = appearance(*goal.reference);
+    goal.reference_windows = reference_windows(*goal.reference);
+  }
   return goal;
 }
 
@@ -71,8 +75,9 @@ double object_relevance(const GraphObject& o, const EventGraph& graph, const Goa
   }
   const Evidence* evidence = o.image ? graph.evidence_at(*o.image) : nullptr;
   const RgbImage* view = evidence != nullptr ? evidence->image : nullptr;
-  if (goal.modality == Modality::image && goal.reference_feature && view != nullptr) {
-    const double sim = similarity(*goal.reference_feature, appearance(*view));
+  if (goal.modality == Modality::image && goal.reference_windows && view != nullptr) {
+    // the object's crop against the part of the reference that shows it
+    const double sim = located_similarity(*goal.reference_windows, *view);
     const OfflineGroundingWeights& g = context.config.grounding;
     *how = cat("image similarity ", fixed2(sim));
     return sigmoid(g.sharpness * (sim - g.midpoint));
@@ -98,7 +103,10 @@ struct Pick {
   double score = -std::numeric_limits<double>::infinity();
 };
 
-std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const Context& context, bool qualify) {
+// qualify: only objects at or above the relevance threshold; any_reachability:
+// also objects the graph marks unreachable (the last resort)
+std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const Context& context, bool qualify,
+                                bool any_reachability = false) {
   const OfflineNavigationWeights& w = context.config.navigation;
   std::set<int> revisited;
   for (const GraphEvent& e : graph.events) {
@@ -112,7 +120,7 @@ std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const
   std::optional<Pick> best;
   for (const GraphObject& o : graph.objects) {
     const double match = context.match(goal.target, o.category, w.look_alike_factor);
-    if (match <= 0.0 || o.reachable == std::optional<bool>(false)) continue;
+    if (match <= 0.0 || (!any_reachability && o.reachable == std::optional<bool>(false))) continue;
     std::string how;
     double relevance = match * object_relevance(o, graph, goal, context, &how);
     if (revisited.count(o.id) > 0) relevance -= w.revisit_penalty;
@@ -165,6 +173,14 @@ std::optional<Pick> pick_frontier(const EventGraph& graph, const Goal& goal, con
       recent.insert(e.target_id);
     }
   }
+  // the frontier the latest decision was still heading for (its motion
+  // horizon ended before it got there): carrying on avoids zig-zagging
+  // between frontiers of similar score
+  int heading_for = -1;
+  if (!graph.events.empty() && graph.events.back().target == "frontier" &&
+      graph.events.back().outcome.find("horizon") != std::string::npos) {
+    heading_for = graph.events.back().target_id;
+  }
   const bool any_reachable = std::any_of(graph.frontiers.begin(), graph.frontiers.end(),
                                          [](const GraphFrontier& f) { return f.reachable != false; });
   std::optional<Pick> best;
@@ -184,6 +200,7 @@ std::optional<Pick> pick_frontier(const EventGraph& graph, const Goal& goal, con
     double score = gain - w.frontier_cost_per_m * f.path_cost_m.value_or(0.0) + w.semantic * link;
     if (f.visited) score -= w.visited_penalty;
     if (recent.count(f.id) > 0) score -= w.recent_penalty;
+    if (f.id == heading_for) score += w.continue_bonus;
     score += context.jitter(cat("frontier ", f.id));
     if (best && score <= best->score) continue;
     std::string reason = cat("explore frontier ", f.id);
@@ -191,6 +208,7 @@ std::optional<Pick> pick_frontier(const EventGraph& graph, const Goal& goal, con
     if (f.path_cost_m) reason += cat(" at ", fixed2(*f.path_cost_m), " m");
     if (link > 0.0) reason += cat(", near ", linked);
     if (f.visited || recent.count(f.id) > 0) reason += ", visited before";
+    if (f.id == heading_for) reason += ", on the way there";
     best = Pick{cat("Frontier ", f.id), reason, score};
   }
   return best;
@@ -206,6 +224,9 @@ std::string answer_navigation(const PromptText& prompt, const Context& context) 
   if (!pick) pick = pick_frontier(graph, goal, context);
   // nothing to explore: the most plausible object, however weak
   if (!pick) pick = pick_object(graph, goal, context, false);
+  // nothing reachable on the agent's map (it may be boxed in by its own
+  // obstacles): an object all the same, the planner projects the goal
+  if (!pick) pick = pick_object(graph, goal, context, false, true);
   if (!pick) return "No navigation goal is available in the event graph.";
   return cat(pick->first_line, "\n", pick->reason, "\n");
 }

@@ -103,7 +103,7 @@ struct Tally {
 TEST_CASE("image-goal ranking of the true instance among same-category candidates", "[.][measure]") {
   const auto start = std::chrono::steady_clock::now();
   const test::GeneratedScenes& houses = test::generated_scenes(501, kHouses);
-  Tally whole_image, boxed_reference, masked_reference;
+  Tally whole_image, windowed_image, boxed_reference, masked_reference;
   std::map<size_t, size_t> candidates_histogram;
   for (int h = 0; h < kHouses; ++h) {
     const GenerationScene scene(houses.folders[h], cat("val/house", h, "/x.glb"), SceneGoalConfig{});
@@ -139,17 +139,19 @@ TEST_CASE("image-goal ranking of the true instance among same-category candidate
         Mask goal_mask;
         REQUIRE(instance_crop(goal_frame, truth_goal->object->id, &goal_box, &goal_mask));
         const AppearanceFeature whole = compute_appearance(reference);
+        const std::vector<AppearanceFeature> windows = window_features(reference);
         const AppearanceFeature boxed = compute_appearance(goal_frame.rgb, goal_box, nullptr);
         const AppearanceFeature masked = compute_appearance(goal_frame.rgb, goal_box, &goal_mask);
         // the candidates: every instance of the category with a view point
         const std::vector<const SceneGoal*> candidates = scene.goals_of(task.object_category);
-        std::vector<float> sim_whole, sim_boxed, sim_masked;
+        std::vector<float> sim_whole, sim_windowed, sim_boxed, sim_masked;
         size_t truth = candidates.size();
         for (size_t k = 0; k < candidates.size(); ++k) {
           const std::uint32_t id = candidates[k]->object->id;
           if (candidates[k] == truth_goal) truth = k;
           if (!node_features.count(id)) node_features[id] = node_feature(*candidates[k], renderer.get(), scene.config());
           sim_whole.push_back(cosine_similarity(whole, node_features[id]));
+          sim_windowed.push_back(best_window_similarity(windows, node_features[id]));
           sim_boxed.push_back(cosine_similarity(boxed, node_features[id]));
           sim_masked.push_back(cosine_similarity(masked, node_features[id]));
         }
@@ -163,6 +165,8 @@ TEST_CASE("image-goal ranking of the true instance among same-category candidate
           return best;
         };
         whole_image.add(top1_credit(sim_whole, truth), candidates.size(), sim_whole[truth], best_other(sim_whole));
+        windowed_image.add(top1_credit(sim_windowed, truth), candidates.size(), sim_windowed[truth],
+                           best_other(sim_windowed));
         boxed_reference.add(top1_credit(sim_boxed, truth), candidates.size(), sim_boxed[truth], best_other(sim_boxed));
         masked_reference.add(top1_credit(sim_masked, truth), candidates.size(), sim_masked[truth],
                              best_other(sim_masked));
@@ -173,6 +177,7 @@ TEST_CASE("image-goal ranking of the true instance among same-category candidate
   std::printf("image-goal ranking, pixel features (%d houses from seed 501, %d episodes each, %.0f s):\n", kHouses,
               kEpisodesPerHouse, seconds);
   whole_image.print("reference = whole goal image:");
+  windowed_image.print("reference = best window of it:");
   boxed_reference.print("reference = target's box in it:");
   masked_reference.print("reference = target's mask in it:");
   std::printf("  candidates per goal:");

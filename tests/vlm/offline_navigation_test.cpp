@@ -134,3 +134,33 @@ TEST_CASE("navigation answers only with ids of the graph", "[vlm][offline]") {
                                           {{}, {}, {}}),
                   ParseError);
 }
+
+TEST_CASE("navigation carries on to the frontier the last motion horizon cut short", "[vlm][offline]") {
+  Graph g;
+  g.frontiers = {
+      "Frontier 3: position (2.10, -5.00), reachable yes, path cost 4.20 m, gain 6.30 m2, visited no, anchors []",
+      "Frontier 4: position (0.10, 1.00), reachable yes, path cost 3.00 m, gain 6.00 m2, visited no, anchors []"};
+  // on scores alone 4 is a little better
+  NavigationChoice choice = ask(navigation(g, "Can you find the chair?"));
+  CHECK(choice.target == NavigationChoice::Target::frontier);
+  CHECK(choice.id == 4);
+  // the latest decision was heading for 3 and its horizon ended on the way
+  g.events = {"Event 1: Frontier 3, from (0.00, 0.00) to (1.00, -2.50), travelled 1.00 m, regions [hall], outcome horizon"};
+  choice = ask(navigation(g, "Can you find the chair?"));
+  CHECK(choice.id == 3);
+  // an older event does not hold the choice: only the latest one
+  g.events.push_back(
+      "Event 2: Frontier 4, from (1.00, -2.50) to (0.50, 0.00), travelled 2.60 m, regions [hall], outcome reached");
+  choice = ask(navigation(g, "Can you find the chair?"));
+  CHECK(choice.target == NavigationChoice::Target::frontier);
+  CHECK(choice.id == 3);  // 4 was just reached (recent_penalty) and nothing carries on
+}
+
+TEST_CASE("navigation picks an unreachable target object when nothing else is left", "[vlm][offline]") {
+  Graph g;
+  g.objects = {"Object 13: chair, room kitchen, position (5.20, 1.10, 0.45), reachable no, path cost inf",
+               "Object 12: chair, room bedroom, position (1.20, -3.10, 0.45), reachable no, path cost inf"};
+  const NavigationChoice choice = ask(navigation(g, "Can you find the chair?"));
+  CHECK(choice.target == NavigationChoice::Target::object);
+  CHECK((choice.id == 12 || choice.id == 13));
+}

@@ -39,3 +39,26 @@ AppearanceFeature compute_appearance(const RgbImage& rgb, const AppearanceConfig
 float cosine_similarity(const AppearanceFeature& a, const AppearanceFeature& b);
 
 }  // namespace stegnav::perception
+
+namespace stegnav::perception {
+
+// Locating an object in a whole reference image by appearance alone (what a
+// vision-language model does when it compares a crop with a goal image):
+// square windows of `scales` times the image's shorter side, laid over it
+// with `overlap` between neighbours, plus the whole image.
+struct WindowSearch {
+  std::vector<double> scales{0.5, 0.35, 0.25};  // window sides as fractions of the shorter image side, in (0, 1]
+  double overlap = 0.5;                         // of neighbouring windows, in [0, 1)
+};
+
+// The boxes of the search over a width x height image, the whole image first.
+std::vector<Box2i> search_windows(int width_px, int height_px, const WindowSearch& search = {});
+
+// One feature a window of search_windows().
+std::vector<AppearanceFeature> window_features(const RgbImage& rgb, const WindowSearch& search = {},
+                                               const AppearanceConfig& config = {});
+
+// The best cosine similarity of `candidate` to any of `windows` (0 when empty).
+float best_window_similarity(const std::vector<AppearanceFeature>& windows, const AppearanceFeature& candidate);
+
+}  // namespace stegnav::perception

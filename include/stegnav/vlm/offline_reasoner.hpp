@@ -33,8 +33,8 @@ struct OfflinePrefilterWeights {
 
 // Prompt 2: relevance of a candidate.
 struct OfflineGroundingWeights {
-  double sharpness = 12.0;       // logistic slope on the cosine similarity to the reference image
-  double midpoint = 0.7;         // similarity that gives relevance 0.5 to a best candidate
+  double sharpness = 12.0;       // logistic slope on the located similarity to the reference image
+  double midpoint = 0.45;        // located similarity that gives relevance 0.5 to a best candidate
   double relative = 8.0;         // logit lost per unit of similarity below the best candidate's
   double colour = 0.35;          // description facts: weight of the colour
   double room = 0.25;            // ... of the room
@@ -58,6 +58,7 @@ struct OfflineNavigationWeights {
   double frontier_cost_per_m = 0.05;  // frontier score lost per metre of path cost
   double visited_penalty = 0.4;       // penalty of a frontier marked visited
   double recent_penalty = 0.5;        // penalty of a frontier a recent event reached or explored
+  double continue_bonus = 0.3;        // bonus of the frontier the latest event was still heading for
   double semantic = 0.4;              // times the best link of a frontier's anchors to the target
 };
 
