@@ -1,22 +1,18 @@
 #!/usr/bin/env bash
-# One task of a Slurm job array: `stegnav eval --shard $SLURM_ARRAY_TASK_ID/$SHARDS`
-# of a split into its own run folder, $OUT/shard-<i>of<N>. Submit it with
-# scripts/slurm/submit.sh, which sets --array=0-(SHARDS-1) and queues the
-# merge after it (see scripts/slurm/README.md).
+# One task of the Slurm job array that scripts/slurm/submit.sh submits: shard
+# $SLURM_ARRAY_TASK_ID of N of a split, into its own run folder OUT/shard-<i>of<N>.
 #
-# Parameters (environment variables):
-#   SCENES    folder holding the scenes (as for `stegnav eval --scenes`)      required
-#   EPISODES  the split folder (content/*.json.gz)                             required
-#   OUT       where the shard folders go                                       required
-#   SHARDS    number of array tasks N                                          required
-#   CONFIG    profile                               default configs/default.json
-#   THREADS   episodes in parallel inside a task    default $SLURM_CPUS_PER_TASK or 1
-#   STEGNAV_ROOT  the source tree (configs/ is read from there)   default $SLURM_SUBMIT_DIR
-#   STEGNAV_BIN   the binary                        default $STEGNAV_ROOT/build/stegnav
-#   EVAL_ARGS     more `stegnav eval` options, split on spaces (e.g. "--agent frontier")
+#   sbatch --array=0-(N-1) --chdir=SOURCE_TREE eval_array.sbatch STEGNAV OUT N [EVAL_OPTION...]
 #
-# A task that finds its folder already holding a manifest (a requeued or
-# re-submitted task) resumes it, so no finished episode is run twice.
+#   STEGNAV      the stegnav binary
+#   OUT          where the shard folders go (OUT/shard-<i>of<N>)
+#   N            the number of shards (the array's size)
+#   EVAL_OPTION  passed on to `stegnav eval` (--config, --scenes, --episodes, --threads, ...)
+#
+# It runs `STEGNAV eval EVAL_OPTION... --shard i/N --out OUT/shard-<i>of<N>` in
+# the job's working folder (the source tree: configs/ is read from there). A
+# task that finds its folder already holding a manifest (requeued, or
+# submitted again) adds --resume, so no finished episode runs twice.
 #SBATCH --job-name=stegnav-eval
 #SBATCH --nodes=1
 #SBATCH --ntasks=1
@@ -25,30 +21,18 @@
 set -euo pipefail
 
 fail() { echo "eval_array.sbatch: $*" >&2; exit 1; }
-: "${SCENES:?eval_array.sbatch: set SCENES}"
-: "${EPISODES:?eval_array.sbatch: set EPISODES}"
-: "${OUT:?eval_array.sbatch: set OUT}"
-: "${SHARDS:?eval_array.sbatch: set SHARDS}"
-: "${SLURM_ARRAY_TASK_ID:?eval_array.sbatch: not an array task (submit with scripts/slurm/submit.sh)}"
-CONFIG="${CONFIG:-configs/default.json}"
-THREADS="${THREADS:-${SLURM_CPUS_PER_TASK:-1}}"
-STEGNAV_ROOT="${STEGNAV_ROOT:-${SLURM_SUBMIT_DIR:-$PWD}}"
-STEGNAV_BIN="${STEGNAV_BIN:-$STEGNAV_ROOT/build/stegnav}"
-# relative paths (SCENES, EPISODES, OUT, CONFIG, STEGNAV_BIN) are taken from the source tree
-cd "$STEGNAV_ROOT"
-[ -x "$STEGNAV_BIN" ] || fail "$STEGNAV_BIN: no stegnav binary (build it, or set STEGNAV_BIN)"
-[[ "$SHARDS" =~ ^[1-9][0-9]*$ ]] || fail "SHARDS=$SHARDS: must be a positive integer"
-[[ "$THREADS" =~ ^[1-9][0-9]*$ ]] || fail "THREADS=$THREADS: must be a positive integer"
-task="$SLURM_ARRAY_TASK_ID"
-(( task < SHARDS )) || fail "array task $task is not below SHARDS=$SHARDS"
+[ $# -ge 3 ] || fail "usage: eval_array.sbatch STEGNAV OUT N [EVAL_OPTION...] (submit it with scripts/slurm/submit.sh)"
+stegnav="$1" out="$2" shards="$3"
+shift 3
+task="${SLURM_ARRAY_TASK_ID:?eval_array.sbatch: not an array task (submit it with scripts/slurm/submit.sh)}"
+[ -x "$stegnav" ] || fail "$stegnav: no stegnav binary"
+[[ "$shards" =~ ^[1-9][0-9]*$ ]] || fail "N=$shards: must be a positive integer"
+(( task < shards )) || fail "array task $task is not below N=$shards"
 
-extra=()
-if [ -n "${EVAL_ARGS:-}" ]; then read -r -a extra <<<"$EVAL_ARGS"; fi
-run_dir="$OUT/shard-${task}of${SHARDS}"
+run_dir="$out/shard-${task}of${shards}"
 resume=()
 [ -f "$run_dir/manifest.json" ] && resume=(--resume)
-mkdir -p "$OUT"
-echo "eval_array.sbatch: shard $task/$SHARDS on $(hostname) into $run_dir ${resume[*]+${resume[*]}}" >&2
+mkdir -p "$out"
+echo "eval_array.sbatch: shard $task/$shards on $(hostname) into $run_dir ${resume[*]+${resume[*]}}" >&2
 # ${a[@]+"${a[@]}"}: empty arrays under set -u on bash < 4.4 too
-exec "$STEGNAV_BIN" eval --config "$CONFIG" --scenes "$SCENES" --episodes "$EPISODES" \
-  --out "$run_dir" --threads "$THREADS" --shard "$task/$SHARDS" ${resume[@]+"${resume[@]}"} ${extra[@]+"${extra[@]}"}
+exec "$stegnav" eval "$@" --shard "$task/$shards" --out "$run_dir" ${resume[@]+"${resume[@]}"}

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The merge after the array: `stegnav merge $OUT/shard-*ofN --out $OUT/merged`.
-# scripts/slurm/submit.sh queues it with --dependency=afterok:<array job>, so it
-# starts only when every shard finished without error.
+# The merge after the array (scripts/slurm/submit.sh queues it with
+# --dependency=afterok:<array job>, so it starts only once every shard ended
+# with exit code 0):
 #
-# Parameters (environment variables): OUT, SHARDS (as for eval_array.sbatch),
-#   MERGED        the merged run folder             default $OUT/merged
-#   STEGNAV_ROOT, STEGNAV_BIN                       as for eval_array.sbatch
+#   sbatch --chdir=SOURCE_TREE merge.sbatch STEGNAV OUT N
+#
+# runs `STEGNAV merge OUT/shard-0ofN ... OUT/shard-<N-1>ofN --out OUT/merged`.
 #SBATCH --job-name=stegnav-merge
 #SBATCH --nodes=1
 #SBATCH --ntasks=1
@@ -14,20 +14,15 @@
 set -euo pipefail
 
 fail() { echo "merge.sbatch: $*" >&2; exit 1; }
-: "${OUT:?merge.sbatch: set OUT}"
-: "${SHARDS:?merge.sbatch: set SHARDS}"
-[[ "$SHARDS" =~ ^[1-9][0-9]*$ ]] || fail "SHARDS=$SHARDS: must be a positive integer"
-STEGNAV_ROOT="${STEGNAV_ROOT:-${SLURM_SUBMIT_DIR:-$PWD}}"
-STEGNAV_BIN="${STEGNAV_BIN:-$STEGNAV_ROOT/build/stegnav}"
-# relative paths (SCENES, EPISODES, OUT, CONFIG, STEGNAV_BIN) are taken from the source tree
-cd "$STEGNAV_ROOT"
-[ -x "$STEGNAV_BIN" ] || fail "$STEGNAV_BIN: no stegnav binary (build it, or set STEGNAV_BIN)"
-MERGED="${MERGED:-$OUT/merged}"
+[ $# -eq 3 ] || fail "usage: merge.sbatch STEGNAV OUT N (submit it with scripts/slurm/submit.sh)"
+stegnav="$1" out="$2" shards="$3"
+[ -x "$stegnav" ] || fail "$stegnav: no stegnav binary"
+[[ "$shards" =~ ^[1-9][0-9]*$ ]] || fail "N=$shards: must be a positive integer"
 
-shards=()
-for ((i = 0; i < SHARDS; ++i)); do
-  dir="$OUT/shard-${i}of${SHARDS}"
-  [ -f "$dir/manifest.json" ] || fail "$dir/manifest.json: shard $i/$SHARDS did not start"
-  shards+=("$dir")
+folders=()
+for ((i = 0; i < shards; ++i)); do
+  folder="$out/shard-${i}of${shards}"
+  [ -f "$folder/manifest.json" ] || fail "$folder/manifest.json: shard $i/$shards did not start"
+  folders+=("$folder")
 done
-"$STEGNAV_BIN" merge "${shards[@]}" --out "$MERGED"
+exec "$stegnav" merge "${folders[@]}" --out "$out/merged"
