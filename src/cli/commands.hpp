@@ -18,6 +18,7 @@ int run_scene_sheet(const Arguments& args);
 int run_dataset(const Arguments& args);
 int run_gen_episodes(const Arguments& args);
 int run_tables(const Arguments& args);
+int run_report(const Arguments& args);
 int run_merge(const Arguments& args);
 int run_eval(const Arguments& args);
 int run_sweep(const Arguments& args);

@@ -26,6 +26,7 @@ const Command kCommands[] = {
     {"dataset", "dataset stats: what a GOAT-Bench or ObjectNav episode split holds", stegnav::cli::run_dataset},
     {"gen-episodes", "generate GOAT-Bench or ObjectNav episodes for generated scenes", stegnav::cli::run_gen_episodes},
     {"tables", "the paper's tables and figures (CSV, Markdown, LaTeX, PNG) from run folders", stegnav::cli::run_tables},
+    {"report", "a static HTML site of run folders: tables, every subtask, its decisions and prompts", stegnav::cli::run_report},
     {"merge", "merge the run folders of --shard i/N runs into one run", stegnav::cli::run_merge},
     {"eval", "evaluate an agent over a split into a crash-safe run folder", stegnav::cli::run_eval},
     {"sweep", "the five cumulative ablations (none .. full) side by side", stegnav::cli::run_sweep},
