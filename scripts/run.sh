@@ -8,7 +8,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/deps.sh"
-"$root/scripts/build.sh"
+# the binary only: scripts/test.sh builds the test suite
+STEGNAV_BUILD_TARGET=stegnav "$root/scripts/build.sh"
 stegnav="$root/build/stegnav"
 cd "$root"
 
