@@ -31,12 +31,14 @@ evaluate() {
   "$stegnav" eval --config configs/default.json --scenes scenes --episodes episodes/goat_small \
     --out "$run_dir" --threads 2 "${resume[@]}" "$@"
 }
-evaluate results/stegnav_default
+evaluate results/stegnav_default --trace-images
 evaluate results/frontier_default --agent frontier
 evaluate results/oracle_default --agent oracle
 "$stegnav" tables results/stegnav_default results/frontier_default results/oracle_default --out results/tables
+"$stegnav" report results/stegnav_default results/frontier_default results/oracle_default --out results/report
 cat results/tables/main_results.md
 echo
 cat results/tables/errors.md
 echo "run.sh: split in scenes/val and episodes/goat_small; contact sheet results/scene_sheet.png;"
-echo "run.sh: run folders results/{stegnav,frontier,oracle}_default; tables in results/tables"
+echo "run.sh: run folders results/{stegnav,frontier,oracle}_default; tables in results/tables;"
+echo "run.sh: the run report: results/report/index.html"
