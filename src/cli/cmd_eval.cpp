@@ -46,6 +46,18 @@ options:
   --no-traces          do not write traces/
   --trace-images       also keep every prompt image (once each, traces/images/<sha256>.png),
                        named in the trace's calls ("image_files")
+
+exit codes (README.md, "Bad input"):
+  0  the run finished. An episode or subtask that failed on its input (start off
+     the floor, unreachable goal, missing image goal, unloadable mesh) is recorded
+     with crashed: true and its error in subtasks.jsonl / episodes.jsonl, counted
+     in summary.json (crashed_subtasks, crashed_episodes), and named in one
+     "warning:" line on stderr; the run goes on.
+  1  error: one line on stderr naming the file, field or folder. Before any work
+     (bad option, config field, episode file, missing mesh, unwritable --out)
+     nothing is written; a write failure mid-run (full disk) keeps every line
+     already written: free space and run again with --resume.
+stderr also carries "progress:" lines (a bar on a terminal).
 )";
 
 constexpr const char* kSweepHelp = R"(usage: stegnav sweep --scenes DIR --episodes DIR --out DIR [options]
@@ -94,9 +106,12 @@ std::vector<std::string> argv_of(const char* command, const Arguments& arguments
 
 void print_summary(const std::string& out_dir, const eval::RunSummary& summary) {
   const nlohmann::json j = eval::to_json(summary);
-  std::printf("%s: %s subtasks, SR %.1f%%, SPL %.1f%% (profile %s, protocol %s)\n", out_dir.c_str(),
+  const int crashed = j.value("crashed_subtasks", 0);
+  const std::string crashes = crashed > 0 ? cat(", ", crashed, " crashed (their errors are in subtasks.jsonl)") : "";
+  std::printf("%s: %s subtasks, SR %.1f%%, SPL %.1f%% (profile %s, protocol %s)%s\n", out_dir.c_str(),
               j.at("subtasks").dump().c_str(), 100.0 * j.at("success_rate").get<double>(),
-              100.0 * j.at("spl").get<double>(), summary.profile.c_str(), summary.metrics.protocol.name.c_str());
+              100.0 * j.at("spl").get<double>(), summary.profile.c_str(), summary.metrics.protocol.name.c_str(),
+              crashes.c_str());
 }
 
 }  // namespace
@@ -134,7 +149,9 @@ int run_sweep(const Arguments& arguments) {
   }
   const eval::EvalOptions common = read_common(&args, argv_of("sweep", arguments));
   args.finish();
-  std::filesystem::create_directories(common.out_dir);
+  std::error_code created;
+  std::filesystem::create_directories(common.out_dir, created);
+  if (created) throw Error(cat(common.out_dir, ": cannot create the sweep folder: ", created.message()));
   for (const char* name : agent::kAblationNames) {
     eval::EvalOptions options = common;
     options.config.agent = "stegnav";

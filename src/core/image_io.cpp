@@ -5,21 +5,49 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 namespace stegnav {
 namespace {
 
+// Encodes in memory, writes `path`.tmp and renames it over `path`: a failed
+// write (full disk, read-only folder) is one Error naming the file and the
+// system error, and leaves neither a partial image nor libpng's own message
+// on stderr (cv::imwrite prints "libpng error: Write Error" and fails).
 void write_mat(const std::string& path, const cv::Mat& mat) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  if (extension.empty()) extension = ".png";
+  std::vector<std::uint8_t> bytes;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, mat);
+    ok = cv::imencode(extension, mat, bytes);
   } catch (const cv::Exception& e) {
     throw Error(cat(path, ": cannot write image: ", e.what()));
   }
-  if (!ok) throw Error(cat(path, ": cannot write image"));
+  if (!ok) throw Error(cat(path, ": cannot write image (cannot encode it as ", extension, ")"));
+  const std::string temporary = path + ".tmp";
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (file == nullptr) throw Error(cat(path, ": cannot write image: ", std::strerror(errno)));
+  errno = 0;
+  bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  written = std::fflush(file) == 0 && written;
+  const int write_errno = errno;
+  written = std::fclose(file) == 0 && written;
+  const int error = write_errno != 0 ? write_errno : errno;
+  if (!written) {
+    std::remove(temporary.c_str());
+    throw Error(cat(path, ": cannot write image: ", error != 0 ? std::strerror(error) : "write failed"));
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int rename_errno = errno;
+    std::remove(temporary.c_str());
+    throw Error(cat(path, ": cannot write image: ", std::strerror(rename_errno)));
+  }
 }
 
 RgbImage rgb_from_bgr_mat(const cv::Mat& decoded, const std::string& what) {

@@ -98,9 +98,11 @@ std::vector<std::string> scene_folders(const std::string& scenes_dir) {
     if (!entry.is_directory()) continue;
     const std::string name = folder_scene_name(entry.path().filename().string());
     const fs::path base = entry.path() / name;
-    if (fs::is_regular_file(base.string() + ".glb") && fs::is_regular_file(base.string() + ".scene_info.json")) {
-      folders.push_back(entry.path().string());
-    }
+    const bool has_mesh = fs::is_regular_file(base.string() + ".glb");
+    const bool has_info = fs::is_regular_file(base.string() + ".scene_info.json");
+    // a generated scene folder without its mesh is an error, not a scene left out of the split
+    if (has_info && !has_mesh) throw Error(cat(base.string(), ".glb: missing (beside ", name, ".scene_info.json)"));
+    if (has_mesh && has_info) folders.push_back(entry.path().string());
   }
   if (folders.empty()) {
     throw Error(cat(scenes_dir, ": no scene folders (<NNNNN-name>/<name>.glb with <name>.scene_info.json; "

@@ -82,7 +82,7 @@ std::string resolve_scene_mesh(const std::string& scenes_dir, const std::string&
       const std::string path = (fs::path(scenes_dir) / name).string();
       std::error_code error;
       if (fs::is_regular_file(path, error)) return path;
-      tried.push_back(path);
+      if (std::find(tried.begin(), tried.end(), path) == tried.end()) tried.push_back(path);
     }
   }
   std::string list;

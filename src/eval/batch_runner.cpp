@@ -92,6 +92,32 @@ std::vector<SubtaskResult> crashed_subtasks(const dataset::GoatEpisode& e, const
   return results;
 }
 
+// std::filesystem's throwing overload would escape as an internal error
+void create_folder(const std::string& path, const char* what) {
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec || !fs::is_directory(path)) {
+    throw Error(cat(path, ": cannot create ", what, ": ", ec ? ec.message() : "not a folder"));
+  }
+}
+
+// One stderr line for each failure recorded against an episode (the run goes
+// on): the episode that threw, or each subtask that did in an episode that
+// carried on.
+void warn_recorded_failures(const dataset::GoatEpisode& e, const std::vector<SubtaskResult>& results,
+                            const std::string& error) {
+  const std::string episode = cat("episode ", e.episode_id.str(), " of ", e.scene_id);
+  if (!error.empty()) {
+    log_warn(episode, " failed: ", error, " (recorded in episodes.jsonl and subtasks.jsonl; the run goes on)");
+    return;
+  }
+  for (const SubtaskResult& r : results) {
+    if (!r.crashed) continue;
+    log_warn(episode, ", subtask ", r.record.subtask_index, " failed: ", r.failure_reason,
+             " (recorded in subtasks.jsonl; the run goes on)");
+  }
+}
+
 }  // namespace
 
 RunSummary run_evaluation(const EvalOptions& options) {
@@ -133,7 +159,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
   manifest.shard = options.shard;
   manifest.prompt_hashes = prompts.hashes();
   manifest.prompt_hashes["reask"] = vlm::reask_template_hash();
-  fs::create_directories(options.out_dir);
+  create_folder(options.out_dir, "the run folder");
   if (options.resume && fs::exists(fs::path(options.out_dir) / "manifest.json")) {
     Manifest previous = read_manifest(options.out_dir);
     if (previous.config != manifest.config || previous.protocol != manifest.protocol ||
@@ -145,7 +171,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
   }
   ResultStore store(options.out_dir, options.resume ? OpenMode::resume : OpenMode::create);
   write_manifest(options.out_dir, manifest);
-  if (options.write_traces) fs::create_directories(fs::path(options.out_dir) / "traces");
+  if (options.write_traces) create_folder((fs::path(options.out_dir) / "traces").string(), "the traces folder");
 
   // what is left to do
   std::vector<Job> todo;
@@ -190,7 +216,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
   std::mutex images_mutex;
   std::set<std::string> images_written;
   const fs::path images_dir = fs::path(options.out_dir) / "traces" / "images";
-  if (options.trace_images) fs::create_directories(images_dir);
+  if (options.trace_images) create_folder(images_dir.string(), "the trace images folder");
   agent::TraceImageSink image_sink = [&](const RgbImage& image) {
     std::string bytes(reinterpret_cast<const char*>(image.data()), image.values().size());
     bytes += cat(":", image.width(), "x", image.height());
@@ -245,12 +271,8 @@ RunSummary run_evaluation(const EvalOptions& options) {
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       try {
-        for (const SubtaskResult& r : results) {
-          store.append_subtask(r);
-          progress.subtask_done(r.success, r.spl);
-        }
-        store.append_episode(episode_line(e, results, seconds, error));
-        progress.episode_done();
+        // the trace first: an episode is done (its episodes.jsonl line) only
+        // with its trace, so a trace lost to a full disk is re-run on --resume
         if (options.write_traces && !trace.is_null()) {
           write_json_file((fs::path(options.out_dir) / "traces" / trace_name(e)).string(),
                           {{"scene", e.scene_id}, {"episode", e.episode_id.str()}, {"subtasks", trace}});
@@ -262,6 +284,13 @@ RunSummary run_evaluation(const EvalOptions& options) {
             }
           }
         }
+        for (const SubtaskResult& r : results) {
+          store.append_subtask(r);
+          progress.subtask_done(r.success, r.spl);
+        }
+        store.append_episode(episode_line(e, results, seconds, error));
+        progress.episode_done();
+        warn_recorded_failures(e, results, error);
       } catch (const Error& ex) {
         std::lock_guard<std::mutex> lock(error_mutex);
         fatal = ex.what();  // the store failed (full disk, ...): stop, keep what is written

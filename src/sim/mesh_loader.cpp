@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "stegnav/core/image_io.hpp"
@@ -21,6 +24,29 @@ namespace fs = std::filesystem;
 
 constexpr std::array<const char*, 4> kSupportedExtensions = {".glb", ".gltf", ".obj", ".ply"};
 
+// A .glb must start with glTF's binary header (magic "glTF", version,
+// total length); checked here because assimp, given a truncated or garbage
+// .glb, falls back to its other readers and reports their confusion
+// ("OBJ: Invalid face index", "No suitable reader found").
+void check_glb_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[12] = {};
+  in.read(reinterpret_cast<char*>(header), sizeof(header));
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (in.gcount() < static_cast<std::streamsize>(sizeof(header)) || std::memcmp(header, "glTF", 4) != 0) {
+    throw Error(cat(path, ": cannot load mesh: not a GLB file (no glTF binary header; the file has ", size,
+                    " bytes)"));
+  }
+  const std::uint32_t declared = static_cast<std::uint32_t>(header[8]) | static_cast<std::uint32_t>(header[9]) << 8 |
+                                 static_cast<std::uint32_t>(header[10]) << 16 |
+                                 static_cast<std::uint32_t>(header[11]) << 24;
+  if (!ec && declared > size) {
+    throw Error(cat(path, ": cannot load mesh: truncated GLB file (its header declares ", declared,
+                    " bytes, the file has ", size, ")"));
+  }
+}
+
 void check_readable(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error(cat(path, ": cannot open file (missing or not a file)"));
@@ -30,6 +56,7 @@ void check_readable(const std::string& path) {
       kSupportedExtensions.end()) {
     throw Error(cat(path, ": unsupported mesh format '", extension, "' (supported: .glb .gltf .obj .ply)"));
   }
+  if (extension == ".glb") check_glb_header(path);
 }
 
 // RGB8 image from an assimp texture: compressed bytes (PNG, JPEG) or raw BGRA texels.
