@@ -1,6 +1,7 @@
 // Prompt 4, stop verification: Yes when a terminal observation's caption
 // lists the target close enough (and, for instance queries, its view agrees
-// with the reference image or the description's colour).
+// with the reference image or the description's colour, and the
+// observations show a neighbour the description names).
 #include "vlm/offline_graph.hpp"
 #include "vlm/offline_image.hpp"
 #include "vlm/offline_rules.hpp"
@@ -30,6 +31,17 @@ std::string answer_verification(const PromptText& prompt, const Context& context
   std::optional<Feature> reference_feature;
   if (query.modality == Modality::image && reference != nullptr) reference_feature = appearance(*reference);
 
+  // a description that names the target's neighbours (next to, on): the
+  // terminal observations must show one of them too
+  std::vector<std::string> context_named = facts.next_to;
+  if (!facts.support.empty()) context_named.push_back(facts.support);
+  bool context_seen = context_named.empty() || query.modality != Modality::description;
+  for (const Observation& o : observations) {
+    for (const SeenLabel& l : o.labels) {
+      for (const std::string& named : context_named) context_seen |= l.category == named;
+    }
+  }
+
   std::string why_not = cat("no ", query.category, " within ", fixed2(w.max_distance_m), " m");
   for (const Observation& o : observations) {
     for (const SeenLabel& label : o.labels) {
@@ -44,6 +56,12 @@ std::string answer_verification(const PromptText& prompt, const Context& context
           continue;
         }
         return cat("Yes\n", seen, ", matching the reference image\n");
+      }
+      if (!context_seen) {
+        std::string named;
+        for (const std::string& c : context_named) named += (named.empty() ? "" : " or ") + c;
+        why_not = cat(seen, " but no ", named, " is in view around it");
+        continue;
       }
       if (query.modality == Modality::description && !facts.colour.empty() && o.image != nullptr) {
         const ColourReading reading = read_colour(*o.image, context.priors, context.config.centre_fraction);

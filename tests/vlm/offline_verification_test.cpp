@@ -46,6 +46,18 @@ TEST_CASE("verification of an instance query checks the view", "[vlm][offline]")
   CHECK_FALSE(verify(described, one(caption, square_image(32, kWhite, kBlue))));
 }
 
+TEST_CASE("verification of a description checks the neighbours it names", "[vlm][offline]") {
+  const std::string described =
+      "Can you find the chair exactly described as: \"the red chair in the office, next to the desk\"?";
+  const RgbImage red = square_image(32, kWhite, kRed);
+  // the desk is in view in another terminal observation: Yes
+  CHECK(verify(described, {{"Observation 1 (step 11, view 0): detector sees desk 0.70 at 2.10 m", red},
+                           {"Observation 2 (step 12, view 4): detector sees chair 0.91 at 0.82 m", red}}));
+  // a red chair with no desk anywhere around it: another instance
+  CHECK_FALSE(verify(described, {{"Observation 1 (step 11, view 0): detector sees table 0.70 at 2.10 m", red},
+                                 {"Observation 2 (step 12, view 4): detector sees chair 0.91 at 0.82 m", red}}));
+}
+
 TEST_CASE("identity compares the two goals' evidence", "[vlm][offline]") {
   const auto same = [](const std::string& old_query, const std::string& new_query, const RgbImage* old_image,
                        const RgbImage* new_image) {
