@@ -133,7 +133,7 @@ if(STEGNAV_BUILD_TESTS)
   stegnav_stage_tests(mapping stegnav_mapping)
   stegnav_stage_tests(agent stegnav_agent)
   stegnav_stage_tests(eval stegnav_eval)
-  stegnav_stage_tests(cli stegnav_sim)
+  stegnav_stage_tests(cli stegnav_sim stegnav_vlm)
   # whole-system tests driven by scripts, one tests/system/<what>.cmake each
   file(GLOB stegnav_system_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/system/*.cmake)
   foreach(system_test ${stegnav_system_tests})

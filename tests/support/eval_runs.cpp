@@ -1,0 +1,86 @@
+#include "support/eval_runs.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "stegnav/core/error.hpp"
+
+namespace stegnav::test {
+
+CommandResult stegnav_in_source(const std::string& arguments, const std::string& environment) {
+  return run_command("cd " + shell_quote(source_dir()) + " && " + environment + (environment.empty() ? "" : " ") +
+                     shell_quote(stegnav_binary()) + " " + arguments);
+}
+
+void make_tiny_split(const std::string& root, int episodes_per_scene) {
+  const CommandResult scenes =
+      stegnav_in_source("gen-scenes --out " + shell_quote(root) + " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
+  INFO(scenes.stderr_text);
+  REQUIRE(scenes.exit_code == 0);
+  const CommandResult episodes = stegnav_in_source("gen-episodes --scenes " + shell_quote(root + "/scenes/val") +
+                                                   " --out " + shell_quote(root + "/episodes") +
+                                                   " --kind goat --episodes-per-scene " + std::to_string(episodes_per_scene) + " --seed 3");
+  INFO(episodes.stderr_text);
+  REQUIRE(episodes.exit_code == 0);
+}
+
+nlohmann::json default_config_with(const nlohmann::json& changes) {
+  nlohmann::json config = nlohmann::json::parse(read_text(source_dir() + "/configs/default.json"));
+  config.merge_patch(changes);
+  return config;
+}
+
+void write_json(const std::string& path, const nlohmann::json& value) {
+  std::ofstream out(path);
+  out << value.dump(2) << "\n";
+  if (!out) throw Error(cat(path, ": cannot write"));
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<nlohmann::json> read_jsonl(const std::string& path) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
+  }
+  return lines;
+}
+
+std::vector<std::string> lines_without_clock(const std::string& path) {
+  std::vector<std::string> lines;
+  for (nlohmann::json line : read_jsonl(path)) {
+    line.erase("wall_seconds");
+    lines.push_back(line.dump());
+  }
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+nlohmann::json comparable_summary(const std::string& run_dir) {
+  nlohmann::json summary = nlohmann::json::parse(read_text(run_dir + "/summary.json"));
+  summary.erase("wall_seconds");
+  summary.erase("timing");
+  return summary;
+}
+
+std::vector<std::string> files_under(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file()) files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace stegnav::test
