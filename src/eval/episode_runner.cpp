@@ -125,6 +125,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
 
   std::set<std::uint32_t> seen_before;
   std::set<std::uint32_t> reached_before;
+  std::set<std::uint32_t> asked_before;  // goal instances of the earlier subtasks
   std::map<std::uint32_t, std::string> category_of;
   for (const auto& [id, category] : scene.instance_category) category_of[static_cast<std::uint32_t>(id)] = category;
 
@@ -142,6 +143,9 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
     for (const dataset::GoalInstance* g : instances) {
       if (const auto id = dataset::semantic_id_of(g->object_id)) targets.insert(*id);
     }
+    result.repeated_target = std::any_of(targets.begin(), targets.end(),
+                                         [&](std::uint32_t id) { return asked_before.count(id) > 0; });
+    asked_before.insert(targets.begin(), targets.end());
     const Vec3f from = simulator.body().state().position_m;
     const double walked_before = simulator.body().path_length_m();
     result.record.d0_m = std::max(geodesic.distance_to_nearest(from, goals).value_or(kInfinity), 1e-6);

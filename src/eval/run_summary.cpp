@@ -50,12 +50,19 @@ RunSummary summarise_run(std::vector<SubtaskResult> subtasks, const std::vector<
     summary.vlm.fallbacks += s.vlm_fallbacks;
     summary.subtask_seconds += s.wall_seconds;
     summary.crashed_subtasks += s.crashed;
+    dataset::MeanScores& by_target = s.repeated_target ? summary.repeated_targets : summary.first_targets;
+    ++by_target.count;
+    by_target.success_rate += s.success ? 1.0 : 0.0;
+    by_target.spl += s.spl;
     if (!s.success) {
       ++summary.failures;
       ++summary.failures_by_category[s.error_category];
     }
   }
   for (const EpisodeResult& e : episodes) summary.crashed_episodes += e.crashed;
+  for (dataset::MeanScores* m : {&summary.first_targets, &summary.repeated_targets}) {
+    if (m->count > 0) m->success_rate /= m->count, m->spl /= m->count;
+  }
   summary.metrics = dataset::summarise(records, protocol);
   return summary;
 }
@@ -81,6 +88,7 @@ nlohmann::json to_json(const RunSummary& s) {
           {"success_rate", s.metrics.subtask_mean.success_rate},
           {"spl", s.metrics.subtask_mean.spl},
           {"per_modality", per_modality},
+          {"per_target", {{"first", mean_json(s.first_targets)}, {"repeated", mean_json(s.repeated_targets)}}},
           {"episode_mean", mean_json(s.metrics.episode_mean)},
           {"actions", s.actions},
           {"high_level_steps", s.high_level_steps},

@@ -80,7 +80,8 @@ nlohmann::json to_json(const SubtaskResult& result) {
           {"wall_seconds", result.wall_seconds},
           {"error_category", std::string(to_string(result.error_category))},
           {"failure_reason", result.failure_reason},
-          {"crashed", result.crashed}};
+          {"crashed", result.crashed},
+          {"repeated_target", result.repeated_target}};
 }
 
 SubtaskResult subtask_result_from_json(const nlohmann::json& j) {
@@ -134,6 +135,7 @@ SubtaskResult subtask_result_from_json(const nlohmann::json& j) {
   result.error_category = *parsed_category;
   result.failure_reason = need<std::string>(fields, "failure_reason");
   result.crashed = need<bool>(fields, "crashed");
+  fields.read("repeated_target", &result.repeated_target);  // absent in runs before 2026-12-15
   fields.finish();
   return result;
 }

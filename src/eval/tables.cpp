@@ -228,6 +228,34 @@ Table ablation_table(const std::vector<TableRun>& sweep_runs) {
   return table;
 }
 
+// Not a table of the paper: the ablation rows split by whether an earlier
+// subtask of the episode had the same target, where the paper says
+// long-term memory (DWM) helps.
+Table ablation_targets_table(const std::vector<TableRun>& sweep_runs) {
+  std::vector<const TableRun*> ordered;
+  for (const TableRun& run : sweep_runs) ordered.push_back(&run);
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const TableRun* a, const TableRun* b) { return sweep_order(*a) < sweep_order(*b); });
+  Table table;
+  table.name = "ablation_targets";
+  table.title = "Component ablation by target history";
+  table.caption = cat("SR and SPL (in %) of the ablation rows on subtasks whose target is new to the episode and on "
+                      "those whose target an earlier subtask of the episode already had (repeated_target in "
+                      "subtasks.jsonl). Not in the paper. ",
+                      run_conditions(sweep_runs));
+  table.groups = {{"", 1}, {"First target", 3}, {"Repeated target", 3}};
+  table.columns = {"Config", "N", "SR", "SPL", "N", "SR", "SPL"};
+  for (const TableRun* run : ordered) {
+    std::vector<Cell> row = {Cell::of(run->label)};
+    for (const dataset::MeanScores* m : {&run->summary.first_targets, &run->summary.repeated_targets}) {
+      row.push_back(Cell::of(std::to_string(m->count)));
+      add_scores(&row, *m);
+    }
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
 Table error_table(const std::vector<TableRun>& runs) {
   Table table;
   table.name = "errors";
@@ -362,7 +390,10 @@ TablesOutput write_tables(const std::vector<std::string>& run_dirs, const std::s
   };
   if (!goat.empty()) emit(main_results_table(goat));
   if (!objectnav.empty()) emit(objectnav_table(objectnav));
-  if (!sweep_runs.empty()) emit(ablation_table(sweep_runs));
+  if (!sweep_runs.empty()) {
+    emit(ablation_table(sweep_runs));
+    emit(ablation_targets_table(sweep_runs));
+  }
   if (!error_runs.empty()) {
     emit(error_table(error_runs));
     write_bar_chart(out_dir + "/errors.png", error_chart(error_runs));

@@ -32,6 +32,8 @@ TEST_CASE("run summary: exact SR and SPL overall, per modality and per episode",
   };
   subtasks[4].error_category = eval::ErrorCategory::none;  // crashed, not analysed
   subtasks[4].crashed = true;
+  subtasks[3].repeated_target = true;  // spl 0.8
+  subtasks[1].repeated_target = true;  // failed
   eval::EpisodeResult crashed = episode_of({subtasks[2], subtasks[3], subtasks[4]});
   crashed.crashed = true;
   const std::vector<eval::EpisodeResult> episodes = {episode_of({subtasks[0], subtasks[1]}), crashed};
@@ -51,6 +53,12 @@ TEST_CASE("run summary: exact SR and SPL overall, per modality and per episode",
   CHECK(m.at("description").at("success_rate").get<double>() == 0.0);
   CHECK(m.at("image").at("count") == 1);
   CHECK(m.at("image").at("spl").get<double>() == Approx(1.0));
+  CHECK(j.at("per_target").at("repeated").at("count") == 2);
+  CHECK(j.at("per_target").at("repeated").at("success_rate").get<double>() == Approx(0.5));
+  CHECK(j.at("per_target").at("repeated").at("spl").get<double>() == Approx(0.4));
+  CHECK(j.at("per_target").at("first").at("count") == 3);
+  CHECK(j.at("per_target").at("first").at("success_rate").get<double>() == Approx(2.0 / 3));
+  CHECK(j.at("per_target").at("first").at("spl").get<double>() == Approx(1.5 / 3));
   CHECK(j.at("episode_mean").at("success_rate").get<double>() == Approx((0.5 + 2.0 / 3) / 2));
   CHECK(j.at("episode_mean").at("spl").get<double>() == Approx((0.25 + 0.6) / 2));
   CHECK(j.at("vlm").at("calls") == 20);

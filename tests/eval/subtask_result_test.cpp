@@ -15,6 +15,7 @@ TEST_CASE("subtask result: JSON round trip keeps every field", "[eval]") {
                                        eval::ErrorCategory::same_category_instance_confusion);
   r.crashed = true;
   r.vlm_fallbacks = 2;
+  r.repeated_target = true;
   const eval::SubtaskResult back = eval::subtask_result_from_json(nlohmann::json::parse(eval::to_json(r).dump()));
   CHECK(back.record.scene_id == "scene-a");
   CHECK(back.record.episode_id.str() == "17");
@@ -37,6 +38,11 @@ TEST_CASE("subtask result: JSON round trip keeps every field", "[eval]") {
   CHECK(back.error_category == eval::ErrorCategory::same_category_instance_confusion);
   CHECK(back.failure_reason == "target never observed");
   CHECK(back.crashed);
+  CHECK(back.repeated_target);
+  // lines of runs before repeated_target was recorded still read
+  nlohmann::json old = eval::to_json(r);
+  old.erase("repeated_target");
+  CHECK_FALSE(eval::subtask_result_from_json(old).repeated_target);
 }
 
 TEST_CASE("subtask result: the line has the issue's keys and no others", "[eval]") {
@@ -51,7 +57,7 @@ TEST_CASE("subtask result: the line has the issue's keys and no others", "[eval]
                                           "d0", "path_length", "stop_distance", "actions", "steps", "called_stop",
                                           "vlm_calls", "prompt_tokens", "completion_tokens", "tokens",
                                           "vlm_retries", "vlm_fallbacks", "wall_seconds", "error_category",
-                                          "failure_reason", "crashed"};
+                                          "failure_reason", "crashed", "repeated_target"};
   CHECK(keys == expected);
   CHECK(j.at("modality") == "object");
   CHECK(j.at("error_category") == "none");

@@ -156,6 +156,32 @@ TEST_CASE("tables: the ablation table orders its rows none to full", "[eval]") {
   CHECK_THAT(tex, Catch::Contains("sg+qig+ofg paper (reported) & \\cmark & \\cmark & \\cmark & \\xmark & 70.7"));
 }
 
+TEST_CASE("tables: the ablation rows split by first and repeated targets", "[eval]") {
+  const TempDir dir;
+  const std::string sweep = dir.path("sweep");
+  std::vector<std::vector<eval::SubtaskResult>> full = run_a();
+  full[0][2].repeated_target = true;  // success, SPL 1.0
+  full[1][1].repeated_target = true;  // success, SPL 0.8
+  write_run(sweep + "/full", manifest_of("stegnav", "full"), full, 1.0);
+  write_run(sweep + "/none", manifest_of("stegnav", "none"), run_b(), 1.0);
+  nlohmann::json configs = nlohmann::json::array();
+  for (const char* name : {"none", "full"}) {
+    configs.push_back({{"name", name}, {"description", ""}, {"components", nlohmann::json::object()},
+                       {"folder", name}, {"summary", nullptr}});
+  }
+  write_json_file(sweep + "/sweep.json", {{"settings", nlohmann::json::object()}, {"configs", configs}});
+  eval::write_tables({}, sweep, dir.path("t"));
+  const std::string md = read_text(dir.path("t/ablation_targets.md"));
+  // full: first 3 (one success, SPL 0.5), repeated 2 (both, SPL 1.0 and 0.8)
+  INFO(md);
+  const size_t none = md.find("| none | 4 | 25.0 | 25.0 | 0 | -- | -- |");
+  const size_t row = md.find("| full | 3 | 33.3 | 16.7 | 2 | 100.0 | 90.0 |");
+  REQUIRE(none != std::string::npos);
+  REQUIRE(row != std::string::npos);
+  CHECK(none < row);
+  CHECK(std::filesystem::exists(dir.path("t/ablation_targets.tex")));
+}
+
 TEST_CASE("tables: a run without a manifest is an error naming it", "[eval]") {
   const TempDir dir;
   std::filesystem::create_directories(dir.path("empty"));

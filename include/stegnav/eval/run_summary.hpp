@@ -37,6 +37,8 @@ struct RunSummary {
   size_t failures = 0;                  // failed subtasks
   size_t crashed_subtasks = 0;
   size_t crashed_episodes = 0;
+  dataset::MeanScores first_targets;     // subtasks whose target no earlier subtask of the episode had
+  dataset::MeanScores repeated_targets;  // subtasks with SubtaskResult::repeated_target
   double subtask_seconds = 0.0;         // sum of the subtasks' own wall times (in seconds)
   double wall_seconds = 0.0;            // the run's elapsed time (in seconds), given by the caller
 };
@@ -49,6 +51,7 @@ RunSummary summarise_run(std::vector<SubtaskResult> subtasks, const std::vector<
 // Keys: profile, protocol, episodes, subtasks, successes, success_rate, spl
 // (fractions in [0, 1]), per_modality {object, description, image: {count,
 // success_rate, spl}}, episode_mean {count, success_rate, spl}, actions,
+// per_target {first, repeated: {count, success_rate, spl}},
 // high_level_steps, vlm {calls, prompt_tokens, completion_tokens, tokens,
 // retries, fallbacks}, failures, error_categories {<category>: count,
 // unclassified: count}, crashed_subtasks, crashed_episodes, wall_seconds,

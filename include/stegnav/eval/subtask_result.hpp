@@ -46,6 +46,11 @@ struct SubtaskResult {
   ErrorCategory error_category = ErrorCategory::none;
   std::string failure_reason;     // one line: why the analysis chose the category, or the exception
   bool crashed = false;           // the episode threw; failure_reason holds the error
+  // an earlier subtask of the episode had a goal instance in common (the
+  // same object asked again, or an object query whose category an earlier
+  // instance query named): where long-term memory can help (ground truth,
+  // for the analysis only)
+  bool repeated_target = false;
 
   long long tokens() const { return prompt_tokens + completion_tokens; }
 };
@@ -54,7 +59,7 @@ struct SubtaskResult {
 // success, spl, d0, path_length, stop_distance (null when unreachable),
 // actions, steps, called_stop, vlm_calls, prompt_tokens, completion_tokens,
 // tokens, vlm_retries, vlm_fallbacks, wall_seconds, error_category,
-// failure_reason, crashed.
+// failure_reason, crashed, repeated_target (optional when read: false).
 nlohmann::json to_json(const SubtaskResult& result);
 // Throws stegnav::Error naming the missing or bad key.
 SubtaskResult subtask_result_from_json(const nlohmann::json& j);
