@@ -188,11 +188,17 @@ Table objectnav_table(const std::vector<TableRun>& runs) {
   return table;
 }
 
-Table ablation_table(const std::vector<TableRun>& sweep_runs) {
+// the sweep's runs in the order none, sg, sg+qig, sg+qig+ofg, full
+std::vector<const TableRun*> in_sweep_order(const std::vector<TableRun>& sweep_runs) {
   std::vector<const TableRun*> ordered;
   for (const TableRun& run : sweep_runs) ordered.push_back(&run);
   std::stable_sort(ordered.begin(), ordered.end(),
                    [](const TableRun* a, const TableRun* b) { return sweep_order(*a) < sweep_order(*b); });
+  return ordered;
+}
+
+Table ablation_table(const std::vector<TableRun>& sweep_runs) {
+  const std::vector<const TableRun*> ordered = in_sweep_order(sweep_runs);
   Table table;
   table.name = "ablation";
   table.title = "Component ablation";
@@ -232,10 +238,7 @@ Table ablation_table(const std::vector<TableRun>& sweep_runs) {
 // subtask of the episode had the same target, where the paper says
 // long-term memory (DWM) helps.
 Table ablation_targets_table(const std::vector<TableRun>& sweep_runs) {
-  std::vector<const TableRun*> ordered;
-  for (const TableRun& run : sweep_runs) ordered.push_back(&run);
-  std::stable_sort(ordered.begin(), ordered.end(),
-                   [](const TableRun* a, const TableRun* b) { return sweep_order(*a) < sweep_order(*b); });
+  const std::vector<const TableRun*> ordered = in_sweep_order(sweep_runs);
   Table table;
   table.name = "ablation_targets";
   table.title = "Component ablation by target history";
