@@ -15,14 +15,13 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "support/eval_runs.hpp"
 #include "support/mesh_builders.hpp"
-#include "support/run_command.hpp"
 #include "support/scene_files.hpp"
 #include "support/temp_dir.hpp"
 
@@ -32,48 +31,29 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string in_source(const std::string& arguments) {
-  return "cd " + shell_quote(source_dir()) + " && " + shell_quote(stegnav_binary()) + " " + arguments;
-}
-
-// runs the binary from the source tree (configs/ is found there)
-CommandResult stegnav_in_source(const std::string& arguments) { return run_command(in_source(arguments)); }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 void write_text(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());
   std::ofstream(path, std::ios::binary) << text;
 }
 
-std::vector<std::string> text_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty()) lines.push_back(line);
-  }
-  return lines;
-}
-
 // stderr without eval's "progress:" lines (documented in `stegnav eval --help`)
 std::vector<std::string> message_lines(const CommandResult& result) {
   std::vector<std::string> lines;
-  for (const std::string& line : text_lines(result.stderr_text)) {
+  for (const std::string& line : non_empty_lines(result.stderr_text)) {
     if (line.rfind("progress: ", 0) != 0) lines.push_back(line);
   }
   return lines;
 }
 
-std::vector<json> jsonl(const std::string& path) {
-  std::vector<json> lines;
-  for (const std::string& line : text_lines(read_text(path))) lines.push_back(json::parse(line));
-  return lines;
+// `stegnav render` of one frame of `scene` into the folder `out`.
+std::string render_command(const std::string& scene, const std::string& out) {
+  return "render --scene " + shell_quote(scene) + " --position 1,1.5,1 --yaw 0 --out " + shell_quote(out);
+}
+
+// `stegnav gen-episodes`: one GOAT episode per scene of `scenes` (a val/ folder), into `out`.
+std::string gen_episodes_command(const std::string& scenes, const std::string& out) {
+  return "gen-episodes --scenes " + shell_quote(scenes) + " --out " + shell_quote(out) +
+         " --kind goat --episodes-per-scene 1 --seed 1";
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -82,7 +62,7 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 void check_one_error_line(const CommandResult& result, const std::vector<std::string>& parts) {
   INFO(result.stderr_text);
   CHECK(result.exit_code == 1);
-  const std::vector<std::string> lines = text_lines(result.stderr_text);
+  const std::vector<std::string> lines = non_empty_lines(result.stderr_text);
   REQUIRE(lines.size() == 1);
   CHECK(contains(lines[0], ": error: "));
   for (const std::string& part : parts) CHECK(contains(lines[0], part));
@@ -106,15 +86,7 @@ const House& house() {
   static House h;
   if (h.root.empty()) {
     const std::string root = dir.root();
-    const CommandResult scenes = stegnav_in_source("gen-scenes --out " + shell_quote(root) +
-                                                   " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
-    INFO(scenes.stderr_text);
-    REQUIRE(scenes.exit_code == 0);
-    const CommandResult episodes = stegnav_in_source("gen-episodes --scenes " + shell_quote(root + "/scenes/val") +
-                                                     " --out " + shell_quote(root + "/episodes") +
-                                                     " --kind goat --episodes-per-scene 2 --seed 3");
-    INFO(episodes.stderr_text);
-    REQUIRE(episodes.exit_code == 0);
+    make_tiny_split(root);
     House made;
     made.root = root;
     made.scenes = root + "/scenes";
@@ -253,8 +225,8 @@ void check_recorded_failure(const CommandResult& run, const std::string& out, bo
   CHECK(contains(messages[0], "warning: episode 0 of "));
   CHECK(contains(messages[0], error_part));
   CHECK(contains(run.stdout_text, "crashed"));
-  const std::vector<json> episodes = jsonl(out + "/episodes.jsonl");
-  const std::vector<json> subtasks = jsonl(out + "/subtasks.jsonl");
+  const std::vector<json> episodes = read_jsonl(out + "/episodes.jsonl");
+  const std::vector<json> subtasks = read_jsonl(out + "/subtasks.jsonl");
   REQUIRE(episodes.size() == 2);
   const json* bad = line_of(episodes, "0");
   const json* good = line_of(episodes, "1");
@@ -335,8 +307,7 @@ TEST_CASE("bad input: a missing mesh is one line naming it, before any work", "[
   TempDir dir("stegnav-bad-mesh");
   // render: the file
   const std::string missing = dir.path("nothing/house.glb");
-  check_one_error_line(stegnav_in_source("render --scene " + shell_quote(missing) +
-                                         " --position 1,1.5,1 --yaw 0 --out " + shell_quote(dir.path("frame"))),
+  check_one_error_line(stegnav_in_source(render_command(missing, dir.path("frame"))),
                        {missing, "cannot open file"});
   CHECK(!fs::exists(dir.path("frame/rgb.png")));
   // eval: a split whose scene has no mesh under --scenes
@@ -351,8 +322,7 @@ TEST_CASE("bad input: a missing mesh is one line naming it, before any work", "[
                        {"no mesh found under " + scenes, h.name + ".glb"});
   CHECK(!fs::exists(out));
   // gen-episodes: a scene folder without its mesh is named (not left out of the split)
-  check_one_error_line(stegnav_in_source("gen-episodes --scenes " + shell_quote(scenes + "/val") + " --out " +
-                                         shell_quote(dir.path("split")) + " --kind goat --episodes-per-scene 1 --seed 1"),
+  check_one_error_line(stegnav_in_source(gen_episodes_command(scenes + "/val", dir.path("split"))),
                        {folder + "/" + h.name + ".glb: missing"});
   CHECK(!fs::exists(dir.path("split")));
 }
@@ -378,15 +348,12 @@ TEST_CASE("bad input: a truncated or garbage glb is one line for render and gen-
   }
   const std::string cut = cut_folder + "/cut.glb";
   const std::string junk = junk_folder + "/junk.glb";
-  check_one_error_line(stegnav_in_source("render --scene " + shell_quote(cut) + " --position 1,1.5,1 --yaw 0 --out " +
-                                         shell_quote(dir.path("frame"))),
+  check_one_error_line(stegnav_in_source(render_command(cut, dir.path("frame"))),
                        {cut, "truncated GLB file (its header declares " + std::to_string(bytes.size()) + " bytes"});
   CHECK(!fs::exists(dir.path("frame/rgb.png")));
-  check_one_error_line(stegnav_in_source("render --scene " + shell_quote(junk) + " --position 1,1.5,1 --yaw 0 --out " +
-                                         shell_quote(dir.path("frame"))),
+  check_one_error_line(stegnav_in_source(render_command(junk, dir.path("frame"))),
                        {junk, "not a GLB file"});
-  check_one_error_line(stegnav_in_source("gen-episodes --scenes " + shell_quote(dir.path("junk/val")) + " --out " +
-                                         shell_quote(dir.path("split")) + " --kind goat --episodes-per-scene 1 --seed 1"),
+  check_one_error_line(stegnav_in_source(gen_episodes_command(dir.path("junk/val"), dir.path("split"))),
                        {junk, "not a GLB file"});
   CHECK(!fs::exists(dir.path("split/content/junk.json.gz")));
 
@@ -427,7 +394,7 @@ TEST_CASE("bad input: an episode starting off the navigable floor is recorded as
                          0, "agent start (100, 0, 100) is not on the navigable grid");
   // every subtask of the episode is recorded, failed, with the error
   int lines = 0;
-  for (const json& line : jsonl(out + "/subtasks.jsonl")) lines += line.at("episode") == "0";
+  for (const json& line : read_jsonl(out + "/subtasks.jsonl")) lines += line.at("episode") == "0";
   CHECK(lines == 2);
 }
 
@@ -524,11 +491,9 @@ TEST_CASE("bad input: an unwritable output folder is one line naming it, nothing
   const std::string below_file = dir.path("file/out");
   check_one_error_line(stegnav_in_source(eval_command(h.scenes, h.episodes, below_file)),
                        {below_file + ": cannot create the run folder: Not a directory"});
-  check_one_error_line(stegnav_in_source("render --scene " + shell_quote(h.mesh) + " --position 1,1.5,1 --yaw 0 --out " +
-                                         shell_quote(below_file)),
+  check_one_error_line(stegnav_in_source(render_command(h.mesh, below_file)),
                        {below_file + ": cannot create output folder: Not a directory"});
-  check_one_error_line(stegnav_in_source("gen-episodes --scenes " + shell_quote(h.scenes + "/val") + " --out " +
-                                         shell_quote(below_file) + " --kind goat --episodes-per-scene 1 --seed 1"),
+  check_one_error_line(stegnav_in_source(gen_episodes_command(h.scenes + "/val", below_file)),
                        {below_file + "/content: cannot create folder: Not a directory"});
   // an existing folder that cannot be written: a read-only tmpfs as root, else no write permission
   const std::string locked = dir.path("locked");
@@ -543,11 +508,9 @@ TEST_CASE("bad input: an unwritable output folder is one line naming it, nothing
   const CommandResult eval = stegnav_in_source(eval_command(h.scenes, h.episodes, locked));
   check_one_error_line(eval, {locked + "/subtasks.jsonl: cannot open for appending: "});
   CHECK(fs::is_empty(locked));
-  check_one_error_line(stegnav_in_source("render --scene " + shell_quote(h.mesh) + " --position 1,1.5,1 --yaw 0 --out " +
-                                         shell_quote(locked)),
+  check_one_error_line(stegnav_in_source(render_command(h.mesh, locked)),
                        {locked + "/rgb.png: cannot write image: "});
-  check_one_error_line(stegnav_in_source("gen-episodes --scenes " + shell_quote(h.scenes + "/val") + " --out " +
-                                         shell_quote(locked) + " --kind goat --episodes-per-scene 1 --seed 1"),
+  check_one_error_line(stegnav_in_source(gen_episodes_command(h.scenes + "/val", locked)),
                        {locked + "/content: cannot create folder: "});
   CHECK(fs::is_empty(locked));
   if (!read_only.mounted()) ::chmod(locked.c_str(), 0755);
@@ -569,7 +532,7 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
     limit = "trap '' XFSZ; ulimit -f 4; ";
   }
   auto limited = [&](const std::string& arguments) {
-    return run_command("bash -c " + shell_quote(limit + in_source(arguments)));
+    return run_command("bash -c " + shell_quote(limit + stegnav_in_source_command(arguments)));
   };
   auto check_disk_error = [&](const CommandResult& result, const std::string& file_part) {
     INFO(result.stderr_text);
@@ -590,18 +553,18 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
     const std::string episodes_before = read_text(out + "/episodes.jsonl");
     CHECK((subtasks_before.empty() || subtasks_before.back() == '\n'));
     CHECK((episodes_before.empty() || episodes_before.back() == '\n'));
-    const std::vector<json> done = jsonl(out + "/episodes.jsonl");
+    const std::vector<json> done = read_jsonl(out + "/episodes.jsonl");
     CHECK(!done.empty());
-    CHECK(jsonl(out + "/subtasks.jsonl").size() >= done.size());
+    CHECK(read_jsonl(out + "/subtasks.jsonl").size() >= done.size());
     // space freed: --resume keeps those lines and finishes the run
     if (tmpfs.mounted()) fs::remove(filler);
     const CommandResult resumed = stegnav_in_source(eval_command(h.scenes, h.episodes, out, "--no-traces --resume"));
     INFO(resumed.stderr_text);
     REQUIRE(resumed.exit_code == 0);
-    const std::vector<std::string> after = text_lines(read_text(out + "/subtasks.jsonl"));
+    const std::vector<std::string> after = non_empty_lines(read_text(out + "/subtasks.jsonl"));
     const std::set<std::string> after_set(after.begin(), after.end());
-    for (const std::string& line : text_lines(episodes_before)) CHECK(contains(read_text(out + "/episodes.jsonl"), line));
-    for (const std::string& line : text_lines(subtasks_before)) {
+    for (const std::string& line : non_empty_lines(episodes_before)) CHECK(contains(read_text(out + "/episodes.jsonl"), line));
+    for (const std::string& line : non_empty_lines(subtasks_before)) {
       const json s = json::parse(line);
       bool episode_done = false;
       for (const json& e : done) episode_done = episode_done || e.at("episode") == s.at("episode");
@@ -609,7 +572,7 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
     }
     size_t subtasks = 0;
     for (const json& e : h.file.at("episodes")) subtasks += e.at("tasks").size();
-    CHECK(jsonl(out + "/episodes.jsonl").size() == 2);
+    CHECK(read_jsonl(out + "/episodes.jsonl").size() == 2);
     CHECK(after.size() == subtasks);
     CHECK(json::parse(read_text(out + "/summary.json")).at("subtasks") == subtasks);
   }
@@ -621,7 +584,7 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
     const CommandResult full = limited(eval_command(h.scenes, split, out));
     check_disk_error(full, out + "/traces/");
     CHECK(tmp_files(disk).empty());
-    CHECK(jsonl(out + "/episodes.jsonl").empty());
+    CHECK(read_jsonl(out + "/episodes.jsonl").empty());
     // render: one line, no partial image (and not libpng's own message)
     const CommandResult render = limited("render --scene " + shell_quote(h.mesh) +
                                          " --position 2,1.5,5 --yaw 0 --width 640 --height 480 --out " +
@@ -633,7 +596,7 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
     const CommandResult resumed = stegnav_in_source(eval_command(h.scenes, split, out, "--resume"));
     INFO(resumed.stderr_text);
     REQUIRE(resumed.exit_code == 0);
-    REQUIRE(jsonl(out + "/episodes.jsonl").size() == 2);
+    REQUIRE(read_jsonl(out + "/episodes.jsonl").size() == 2);
     for (const char* id : {"0", "1"}) {
       CHECK(fs::is_regular_file(out + "/traces/" + h.name + "__" + id + ".json"));
     }

@@ -7,16 +7,14 @@
 
 #include "stegnav/scene/hm3d_writer.hpp"
 #include "stegnav/scene/house_generator.hpp"
-#include "support/run_command.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
 namespace {
 
-CommandResult stegnav(const std::string& arguments) { return run_command(shell_quote(stegnav_binary()) + " " + arguments); }
-
 nlohmann::json stats_json(const std::string& path) {
-  const CommandResult result = stegnav("dataset stats " + shell_quote(path) + " --json");
+  const CommandResult result = run_stegnav("dataset stats " + shell_quote(path) + " --json");
   INFO(result.stderr_text);
   REQUIRE(result.exit_code == 0);
   return nlohmann::json::parse(result.stdout_text);
@@ -47,10 +45,10 @@ TEST_CASE("dataset cli: stats --json on the real val_unseen files", "[cli]") {
 
 TEST_CASE("dataset cli: a bad path is one clear error", "[cli]") {
   const TempDir dir;
-  const CommandResult result = stegnav("dataset stats " + shell_quote(dir.root()));
+  const CommandResult result = run_stegnav("dataset stats " + shell_quote(dir.root()));
   CHECK(result.exit_code == 1);
   CHECK_THAT(result.stderr_text, Catch::Contains("not a split folder (no content/ inside"));
-  CHECK(stegnav("dataset frobnicate x").exit_code == 1);
+  CHECK(run_stegnav("dataset frobnicate x").exit_code == 1);
 }
 
 TEST_CASE("dataset cli: gen-episodes on a tiny generated house, then stats", "[cli]") {
@@ -65,7 +63,7 @@ TEST_CASE("dataset cli: gen-episodes on a tiny generated house, then stats", "[c
 
   for (const char* kind : {"goat", "objectnav"}) {
     const std::string out = dir.path(std::string("episodes-") + kind);
-    const CommandResult result = stegnav("gen-episodes --scenes " + shell_quote(dir.path("scenes/val")) + " --out " +
+    const CommandResult result = run_stegnav("gen-episodes --scenes " + shell_quote(dir.path("scenes/val")) + " --out " +
                                          shell_quote(out) + " --kind " + kind + " --episodes-per-scene 3 --seed 9");
     INFO(result.stderr_text);
     REQUIRE(result.exit_code == 0);
@@ -80,11 +78,11 @@ TEST_CASE("dataset cli: gen-episodes on a tiny generated house, then stats", "[c
       CHECK(stats.at("subtasks_per_episode").at("max").get<int>() <= 10);
     }
   }
-  const CommandResult bad = stegnav("gen-episodes --scenes " + shell_quote(dir.root()) + " --out " +
+  const CommandResult bad = run_stegnav("gen-episodes --scenes " + shell_quote(dir.root()) + " --out " +
                                     shell_quote(dir.path("x")) + " --kind goat --episodes-per-scene 3 --seed 1");
   CHECK(bad.exit_code == 1);
   CHECK_THAT(bad.stderr_text, Catch::Contains("no scene folders"));
-  CHECK(stegnav("gen-episodes --scenes x --out y --kind pointnav --episodes-per-scene 3 --seed 1").exit_code == 1);
+  CHECK(run_stegnav("gen-episodes --scenes x --out y --kind pointnav --episodes-per-scene 3 --seed 1").exit_code == 1);
 }
 
 }  // namespace stegnav::test

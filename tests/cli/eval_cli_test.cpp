@@ -9,42 +9,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "support/run_command.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
 namespace {
-
-// runs the binary from the source tree (configs/ is found there)
-CommandResult stegnav_in_source(const std::string& arguments) {
-  return run_command("cd " + shell_quote(source_dir()) + " && " + shell_quote(stegnav_binary()) + " " + arguments);
-}
-
-std::vector<nlohmann::json> jsonl(const std::string& path) {
-  std::vector<nlohmann::json> lines;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
-  }
-  return lines;
-}
 
 // one house and one episode, made once for the tests of this file
 const std::string& split_root() {
   static TempDir dir("stegnav-eval-cli");
   static bool made = false;
   if (!made) {
-    const std::string root = dir.root();
-    CommandResult scenes = stegnav_in_source("gen-scenes --out " + shell_quote(root) +
-                                             " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
-    INFO(scenes.stderr_text);
-    REQUIRE(scenes.exit_code == 0);
-    CommandResult episodes = stegnav_in_source("gen-episodes --scenes " + shell_quote(root + "/scenes/val") +
-                                               " --out " + shell_quote(root + "/episodes") +
-                                               " --kind goat --episodes-per-scene 1 --seed 3");
-    INFO(episodes.stderr_text);
-    REQUIRE(episodes.exit_code == 0);
+    make_tiny_split(dir.root(), 1);
     made = true;
   }
   return dir.root();
@@ -75,7 +51,7 @@ TEST_CASE("eval cli: a STEGNav run writes the result files the issue lists", "[c
   CHECK(manifest.at("profile") == "default");
   CHECK(manifest.at("prompt_hashes").size() == 6);
 
-  const std::vector<nlohmann::json> subtasks = jsonl(out + "/subtasks.jsonl");
+  const std::vector<nlohmann::json> subtasks = read_jsonl(out + "/subtasks.jsonl");
   REQUIRE(!subtasks.empty());
   const std::set<std::string> required = {"scene", "episode", "index", "modality", "category", "success", "spl",
                                           "d0", "path_length", "actions", "steps", "vlm_calls", "tokens",
@@ -93,7 +69,7 @@ TEST_CASE("eval cli: a STEGNav run writes the result files the issue lists", "[c
   CHECK(summary.at("success_rate").get<double>() == Approx(double(successes) / subtasks.size()));
   CHECK(summary.at("spl").get<double>() >= 0.0);
   CHECK(summary.at("spl").get<double>() <= summary.at("success_rate").get<double>() + 1e-9);
-  CHECK(jsonl(out + "/episodes.jsonl").size() == 1);
+  CHECK(read_jsonl(out + "/episodes.jsonl").size() == 1);
   CHECK(std::filesystem::exists(out + "/traces"));
   CHECK(!std::filesystem::is_empty(out + "/traces"));
   // the agent's bird's-eye map of each subtask, beside its trace
@@ -107,14 +83,8 @@ TEST_CASE("eval cli: a STEGNav run writes the result files the issue lists", "[c
   const CommandResult again = stegnav_in_source(eval_command(out, "--max-episodes 1 --resume"));
   INFO(again.stderr_text);
   REQUIRE(again.exit_code == 0);
-  CHECK(jsonl(out + "/subtasks.jsonl").size() == subtasks.size());
-  nlohmann::json resumed = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
-  resumed.erase("wall_seconds");
-  resumed.erase("timing");
-  nlohmann::json first = summary;
-  first.erase("wall_seconds");
-  first.erase("timing");
-  CHECK(resumed == first);
+  CHECK(read_jsonl(out + "/subtasks.jsonl").size() == subtasks.size());
+  CHECK(comparable_summary(out) == summary_without_clock(summary));
 
   // a second run into the same folder without --resume is refused
   const CommandResult refused = stegnav_in_source(eval_command(out, "--max-episodes 1"));
@@ -138,7 +108,7 @@ TEST_CASE("eval cli: the frontier baseline runs without a VLM", "[cli]") {
   const CommandResult run = stegnav_in_source(eval_command(out, "--max-episodes 1 --agent frontier"));
   INFO(run.stderr_text);
   REQUIRE(run.exit_code == 0);
-  for (const nlohmann::json& s : jsonl(out + "/subtasks.jsonl")) CHECK(s.at("vlm_calls") == 0);
+  for (const nlohmann::json& s : read_jsonl(out + "/subtasks.jsonl")) CHECK(s.at("vlm_calls") == 0);
   const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(out + "/manifest.json"));
   CHECK(manifest.at("agent") == "frontier");
 }

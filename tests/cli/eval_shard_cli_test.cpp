@@ -15,83 +15,24 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "support/run_command.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
 namespace {
-
-// runs the binary from the source tree (configs/ is found there)
-CommandResult stegnav_in_source(const std::string& arguments) {
-  return run_command("cd " + shell_quote(source_dir()) + " && " + shell_quote(stegnav_binary()) + " " + arguments);
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::vector<nlohmann::json> jsonl(const std::string& path) {
-  std::vector<nlohmann::json> lines;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
-  }
-  return lines;
-}
-
-// a results file's lines without their clock field, sorted (the order lines
-// are written in depends on the threads; their content must not)
-std::vector<std::string> lines_without_clock(const std::string& path) {
-  std::vector<std::string> lines;
-  for (nlohmann::json line : jsonl(path)) {
-    line.erase("wall_seconds");
-    lines.push_back(line.dump());
-  }
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
-
-// summary.json without the two clock fields (as comparable_summary() does)
-nlohmann::json comparable_summary(const std::string& run_dir) {
-  nlohmann::json summary = nlohmann::json::parse(read_text(run_dir + "/summary.json"));
-  summary.erase("wall_seconds");
-  summary.erase("timing");
-  return summary;
-}
-
-using SubtaskKey = std::tuple<std::string, std::string, int>;  // scene, episode, index
-
-SubtaskKey key_of(const nlohmann::json& line) {
-  return {line.at("scene").get<std::string>(), line.at("episode").get<std::string>(), line.at("index").get<int>()};
-}
 
 // one house and two episodes, made once for the tests of this file
 const std::string& split_root() {
   static TempDir dir("stegnav-shard-cli");
   static bool made = false;
   if (!made) {
-    const std::string root = dir.root();
-    const CommandResult scenes = stegnav_in_source("gen-scenes --out " + shell_quote(root) +
-                                                   " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
-    INFO(scenes.stderr_text);
-    REQUIRE(scenes.exit_code == 0);
-    const CommandResult episodes = stegnav_in_source("gen-episodes --scenes " + shell_quote(root + "/scenes/val") +
-                                                     " --out " + shell_quote(root + "/episodes") +
-                                                     " --kind goat --episodes-per-scene 2 --seed 3");
-    INFO(episodes.stderr_text);
-    REQUIRE(episodes.exit_code == 0);
+    make_tiny_split(dir.root());
     made = true;
   }
   return dir.root();
@@ -111,7 +52,7 @@ const std::string& single_run() {
     const CommandResult run = stegnav_in_source(eval_command(out));
     INFO(run.stderr_text);
     REQUIRE(run.exit_code == 0);
-    REQUIRE(jsonl(out + "/episodes.jsonl").size() == 2);
+    REQUIRE(read_jsonl(out + "/episodes.jsonl").size() == 2);
     made = true;
   }
   return out;
@@ -259,9 +200,9 @@ TEST_CASE("eval shard cli: two shards hold each subtask once and merge into the 
     const nlohmann::json manifest = nlohmann::json::parse(read_text(out + "/manifest.json"));
     CHECK(manifest.at("shard") == nlohmann::json({{"index", shard}, {"count", 2}}));
     // two episodes over two shards: one each
-    CHECK(jsonl(out + "/episodes.jsonl").size() == 1);
-    for (const nlohmann::json& line : jsonl(out + "/subtasks.jsonl")) {
-      const auto [it, fresh] = shard_of.emplace(key_of(line), shard);
+    CHECK(read_jsonl(out + "/episodes.jsonl").size() == 1);
+    for (const nlohmann::json& line : read_jsonl(out + "/subtasks.jsonl")) {
+      const auto [it, fresh] = shard_of.emplace(subtask_key(line), shard);
       INFO("subtask " << line.at("index") << " of episode " << line.at("episode") << " in shards " << it->second
                       << " and " << shard);
       CHECK(fresh);
@@ -269,7 +210,7 @@ TEST_CASE("eval shard cli: two shards hold each subtask once and merge into the 
   }
   // together the shards hold exactly the single run's subtasks
   std::set<SubtaskKey> single_keys;
-  for (const nlohmann::json& line : jsonl(single + "/subtasks.jsonl")) single_keys.insert(key_of(line));
+  for (const nlohmann::json& line : read_jsonl(single + "/subtasks.jsonl")) single_keys.insert(subtask_key(line));
   std::set<SubtaskKey> shard_keys;
   for (const auto& [key, shard] : shard_of) shard_keys.insert(key);
   CHECK(shard_keys == single_keys);
@@ -290,7 +231,7 @@ TEST_CASE("eval shard cli: two shards hold each subtask once and merge into the 
   INFO(half.stderr_text);
   REQUIRE(half.exit_code == 0);
   CHECK_THAT(half.stdout_text, Catch::Contains("missing shards: 0/2"));
-  CHECK(jsonl(dir.path("half/subtasks.jsonl")).size() == jsonl(dir.path("shard1/subtasks.jsonl")).size());
+  CHECK(read_jsonl(dir.path("half/subtasks.jsonl")).size() == read_jsonl(dir.path("shard1/subtasks.jsonl")).size());
 }
 
 TEST_CASE("eval shard cli: scripts/slurm/submit.sh with stand-in Slurm commands runs the array, then the merge",

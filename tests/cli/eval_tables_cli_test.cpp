@@ -4,24 +4,14 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
-#include "support/run_command.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
 namespace {
-
-CommandResult stegnav(const std::string& arguments) { return run_command(shell_quote(stegnav_binary()) + " " + arguments); }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 nlohmann::json manifest(int shard_index, int shard_count) {
   return {{"config", {{"agent", {{"max_steps", 500}}}}},
@@ -77,7 +67,7 @@ TEST_CASE("eval tables cli: merge two shards, then tables of the merged run", "[
   write_shard(dir.path("shard0"), "sceneA", 0, 2);
   write_shard(dir.path("shard1"), "sceneB", 1, 2);
   const CommandResult merged =
-      stegnav("merge " + shell_quote(dir.path("shard0")) + " " + shell_quote(dir.path("shard1")) + " --out " +
+      run_stegnav("merge " + shell_quote(dir.path("shard0")) + " " + shell_quote(dir.path("shard1")) + " --out " +
               shell_quote(dir.path("merged")));
   INFO(merged.stderr_text);
   REQUIRE(merged.exit_code == 0);
@@ -89,7 +79,7 @@ TEST_CASE("eval tables cli: merge two shards, then tables of the merged run", "[
   CHECK(summary.at("spl").get<double>() == Approx(3.0 / 6));
   CHECK(nlohmann::json::parse(read_text(dir.path("merged/manifest.json"))).at("merged_from").size() == 2);
 
-  const CommandResult tables = stegnav("tables " + shell_quote(dir.path("merged")) + " --out " + shell_quote(dir.path("t")));
+  const CommandResult tables = run_stegnav("tables " + shell_quote(dir.path("merged")) + " --out " + shell_quote(dir.path("t")));
   INFO(tables.stderr_text);
   REQUIRE(tables.exit_code == 0);
   // overall 4/6 and 3/6; object 2/2 with SPL 0.5; language 0; image 2/2 with SPL 1.0
@@ -108,7 +98,7 @@ TEST_CASE("eval tables cli: merge refuses a subtask in two shards", "[cli]") {
   write_shard(dir.path("shard0"), "sceneA", 0, 2);
   write_shard(dir.path("shard1"), "sceneA", 1, 2);
   const CommandResult result =
-      stegnav("merge " + shell_quote(dir.path("shard0")) + " " + shell_quote(dir.path("shard1")) + " --out " +
+      run_stegnav("merge " + shell_quote(dir.path("shard0")) + " " + shell_quote(dir.path("shard1")) + " --out " +
               shell_quote(dir.path("merged")));
   CHECK(result.exit_code == 1);
   CHECK_THAT(result.stderr_text, Catch::Contains("stegnav merge: error: merge: subtask 0 of episode 0 of scene sceneA is in both"));
@@ -117,14 +107,14 @@ TEST_CASE("eval tables cli: merge refuses a subtask in two shards", "[cli]") {
 
 TEST_CASE("eval tables cli: bad input is one line and exit code 1", "[cli]") {
   const TempDir dir;
-  const CommandResult none = stegnav("tables --out " + shell_quote(dir.path("t")));
+  const CommandResult none = run_stegnav("tables --out " + shell_quote(dir.path("t")));
   CHECK(none.exit_code == 1);
   CHECK_THAT(none.stderr_text, Catch::Contains("expected run folders and/or --sweep"));
-  const CommandResult missing = stegnav("tables " + shell_quote(dir.path("nothing")) + " --out " + shell_quote(dir.path("t")));
+  const CommandResult missing = run_stegnav("tables " + shell_quote(dir.path("nothing")) + " --out " + shell_quote(dir.path("t")));
   CHECK(missing.exit_code == 1);
   CHECK_THAT(missing.stderr_text, Catch::Contains("nothing/manifest.json: cannot open file"));
-  CHECK(stegnav("merge --help").exit_code == 0);
-  CHECK_THAT(stegnav("tables --help").stdout_text, Catch::Contains("usage: stegnav tables RUN_DIR..."));
+  CHECK(run_stegnav("merge --help").exit_code == 0);
+  CHECK_THAT(run_stegnav("tables --help").stdout_text, Catch::Contains("usage: stegnav tables RUN_DIR..."));
 }
 
 }  // namespace stegnav::test

@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <set>
 #include <string>
-#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -77,12 +76,12 @@ TEST_CASE("fault injection cli: a whole STEGNav run through a failing server com
 
   // every subtask and episode has exactly one line
   const std::vector<nlohmann::json> subtasks = read_jsonl(out + "/subtasks.jsonl");
-  std::set<std::tuple<std::string, std::string, int>> keys;
+  std::set<SubtaskKey> keys;
   int retries = 0;
   int fallbacks = 0;
   int crashed = 0;
   for (const nlohmann::json& line : subtasks) {
-    keys.insert({line.at("scene").get<std::string>(), line.at("episode").get<std::string>(), line.at("index").get<int>()});
+    keys.insert(subtask_key(line));
     retries += line.at("vlm_retries").get<int>();
     fallbacks += line.at("vlm_fallbacks").get<int>();
     if (line.at("crashed").get<bool>()) {

@@ -6,17 +6,13 @@
 
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/core/json_fields.hpp"
-#include "support/run_command.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-CommandResult stegnav(const std::string& arguments) {
-  return run_command(shell_quote(stegnav_binary()) + " " + arguments);
-}
 
 size_t count_lines(const std::string& text) { return static_cast<size_t>(std::count(text.begin(), text.end(), '\n')); }
 
@@ -25,7 +21,7 @@ size_t count_lines(const std::string& text) { return static_cast<size_t>(std::co
 TEST_CASE("gen-scenes cli: two houses in HM3D's layout, with progress and a summary", "[cli][house]") {
   const TempDir dir;
   const CommandResult result =
-      stegnav("gen-scenes --out " + shell_quote(dir.root()) + " --count 2 --seed 0 --min-rooms 3 --max-rooms 4");
+      run_stegnav("gen-scenes --out " + shell_quote(dir.root()) + " --count 2 --seed 0 --min-rooms 3 --max-rooms 4");
   INFO(result.stderr_text);
   REQUIRE(result.exit_code == 0);
   CHECK(result.stderr_text.find("gen-scenes: 1/2 ") != std::string::npos);
@@ -58,7 +54,7 @@ TEST_CASE("gen-scenes cli: two houses in HM3D's layout, with progress and a summ
   // a contact sheet of the first
   const std::string folder = dir.path("scenes/val/" + summary.at("per_scene")[0].at("scene").get<std::string>());
   const CommandResult sheet =
-      stegnav("scene-sheet " + shell_quote(folder) + " --out " + shell_quote(dir.path("sheet.png")) + " --views 2");
+      run_stegnav("scene-sheet " + shell_quote(folder) + " --out " + shell_quote(dir.path("sheet.png")) + " --views 2");
   INFO(sheet.stderr_text);
   REQUIRE(sheet.exit_code == 0);
   const RgbImage image = read_rgb_image(dir.path("sheet.png"));
@@ -70,7 +66,7 @@ TEST_CASE("gen-scenes cli: Sweet Home 3D models asked for but not fetched", "[cl
   const TempDir dir;
   const TempDir assets("stegnav-empty-assets");
   for (const char* catalog : {"sh3d", "both"}) {
-    const CommandResult result = stegnav("gen-scenes --out " + shell_quote(dir.root()) + " --count 1 --seed 0 --catalog " +
+    const CommandResult result = run_stegnav("gen-scenes --out " + shell_quote(dir.root()) + " --count 1 --seed 0 --catalog " +
                                          catalog + " --assets " + shell_quote(assets.root()));
     INFO(result.stderr_text);
     CHECK(result.exit_code == 1);
@@ -84,23 +80,23 @@ TEST_CASE("gen-scenes cli: Sweet Home 3D models asked for but not fetched", "[cl
 TEST_CASE("gen-scenes cli: bad options are one line naming the option", "[cli][house]") {
   const TempDir dir;
   const std::string out = " --out " + shell_quote(dir.root());
-  const CommandResult no_count = stegnav("gen-scenes" + out + " --seed 1");
+  const CommandResult no_count = run_stegnav("gen-scenes" + out + " --seed 1");
   CHECK(no_count.exit_code == 1);
   CHECK(no_count.stderr_text.find("--count = 0: must be >= 1") != std::string::npos);
-  const CommandResult bad_seed = stegnav("gen-scenes" + out + " --count 1 --seed -3");
+  const CommandResult bad_seed = run_stegnav("gen-scenes" + out + " --count 1 --seed -3");
   CHECK(bad_seed.exit_code == 1);
   CHECK(bad_seed.stderr_text.find("--seed = '-3'") != std::string::npos);
-  const CommandResult bad_catalog = stegnav("gen-scenes" + out + " --count 1 --seed 1 --catalog ikea");
+  const CommandResult bad_catalog = run_stegnav("gen-scenes" + out + " --count 1 --seed 1 --catalog ikea");
   CHECK(bad_catalog.exit_code == 1);
   CHECK(bad_catalog.stderr_text.find("ikea") != std::string::npos);
-  const CommandResult bad_rooms = stegnav("gen-scenes" + out + " --count 1 --seed 1 --min-rooms 5 --max-rooms 4");
+  const CommandResult bad_rooms = run_stegnav("gen-scenes" + out + " --count 1 --seed 1 --min-rooms 5 --max-rooms 4");
   CHECK(bad_rooms.exit_code == 1);
   CHECK(bad_rooms.stderr_text.find("rooms = [5, 4]") != std::string::npos);
-  const CommandResult help = stegnav("gen-scenes --help");
+  const CommandResult help = run_stegnav("gen-scenes --help");
   CHECK(help.exit_code == 0);
   CHECK(help.stdout_text.find("usage: stegnav gen-scenes") == 0);
-  CHECK(stegnav("scene-sheet --help").stdout_text.find("usage: stegnav scene-sheet") == 0);
-  const CommandResult no_scene = stegnav("scene-sheet " + shell_quote(dir.root()) + " --out " + shell_quote(dir.path("a.png")));
+  CHECK(run_stegnav("scene-sheet --help").stdout_text.find("usage: stegnav scene-sheet") == 0);
+  const CommandResult no_scene = run_stegnav("scene-sheet " + shell_quote(dir.root()) + " --out " + shell_quote(dir.path("a.png")));
   CHECK(no_scene.exit_code == 1);
   CHECK(no_scene.stderr_text.find("expected one <name>.scene_info.json") != std::string::npos);
 }

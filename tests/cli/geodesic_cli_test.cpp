@@ -5,8 +5,8 @@
 
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/scene/glb_writer.hpp"
+#include "support/eval_runs.hpp"
 #include "support/mesh_builders.hpp"
-#include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
@@ -19,12 +19,10 @@ std::string write_scene(const TempDir& dir, const std::string& name, const Trian
   return path;
 }
 
-CommandResult stegnav(const std::string& arguments) { return run_command(shell_quote(stegnav_binary()) + " " + arguments); }
-
 // Runs `stegnav geodesic` and parses its one JSON line.
 nlohmann::json geodesic(const std::string& scene, const std::string& from, const std::string& to) {
   const CommandResult result =
-      stegnav("geodesic --scene " + shell_quote(scene) + " --from " + from + " --to " + to);
+      run_stegnav("geodesic --scene " + shell_quote(scene) + " --from " + from + " --to " + to);
   INFO(result.stderr_text);
   REQUIRE(result.exit_code == 0);
   REQUIRE(result.stdout_text.find('\n') == result.stdout_text.size() - 1);  // exactly one line
@@ -71,23 +69,23 @@ TEST_CASE("geodesic cli: null for unreachable or non-navigable ends", "[cli]") {
 
 TEST_CASE("geodesic cli: bad input is one line on stderr and exit code 1", "[cli]") {
   const TempDir dir;
-  const CommandResult missing = stegnav("geodesic --scene " + shell_quote(dir.path("nope.glb")) + " --from 0,0,0 --to 1,0,0");
+  const CommandResult missing = run_stegnav("geodesic --scene " + shell_quote(dir.path("nope.glb")) + " --from 0,0,0 --to 1,0,0");
   CHECK(missing.exit_code == 1);
   CHECK(missing.stdout_text.empty());
   CHECK(missing.stderr_text.find("nope.glb") != std::string::npos);
   CHECK(std::count(missing.stderr_text.begin(), missing.stderr_text.end(), '\n') == 1);
 
   const std::string scene = write_scene(dir, "room", make_room(3.0f, 3.0f, 2.5f, 0.1f, Ceiling::none));
-  const CommandResult bad_point = stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0 --to 1,0,0");
+  const CommandResult bad_point = run_stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0 --to 1,0,0");
   CHECK(bad_point.exit_code == 1);
   CHECK(bad_point.stderr_text.find("--from") != std::string::npos);
   const CommandResult bad_radius =
-      stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0,0 --to 1,0,0 --agent-radius -1");
+      run_stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0,0 --to 1,0,0 --agent-radius -1");
   CHECK(bad_radius.exit_code == 1);
   CHECK(bad_radius.stderr_text.find("nav.agent_radius_m = -1") != std::string::npos);
-  CHECK(stegnav("geodesic --from 0,0,0 --to 1,0,0").exit_code == 1);  // no --scene
+  CHECK(run_stegnav("geodesic --from 0,0,0 --to 1,0,0").exit_code == 1);  // no --scene
 
-  const CommandResult help = stegnav("geodesic --help");
+  const CommandResult help = run_stegnav("geodesic --help");
   CHECK(help.exit_code == 0);
   CHECK(help.stdout_text.find("usage: stegnav geodesic") == 0);
   CHECK(help.stdout_text.find("--agent-radius") != std::string::npos);
@@ -101,7 +99,7 @@ TEST_CASE("navgrid cli: a top-down picture with islands in distinct colours", "[
   mesh.append(other);
   const std::string scene = write_scene(dir, "rooms", mesh);
   const std::string png = dir.path("map.png");
-  const CommandResult result = stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png) +
+  const CommandResult result = run_stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png) +
                                        " --cell-size 0.1");
   INFO(result.stderr_text);
   REQUIRE(result.exit_code == 0);
@@ -123,8 +121,8 @@ TEST_CASE("navgrid cli: a top-down picture with islands in distinct colours", "[
   CHECK(small != std::array<int, 3>{0, 0, 0});
   CHECK(wall == std::array<int, 3>{0, 0, 0});
 
-  CHECK(stegnav("navgrid --scene " + shell_quote(scene)).exit_code == 1);  // no --out
-  CHECK(stegnav("navgrid --help").stdout_text.find("usage: stegnav navgrid") == 0);
+  CHECK(run_stegnav("navgrid --scene " + shell_quote(scene)).exit_code == 1);  // no --out
+  CHECK(run_stegnav("navgrid --help").stdout_text.find("usage: stegnav navgrid") == 0);
 }
 
 }  // namespace stegnav::test

@@ -20,7 +20,6 @@
 #include <set>
 #include <string>
 #include <thread>
-#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -53,8 +52,6 @@ std::vector<nlohmann::json> whole_jsonl_lines(const std::string& path) {
   }
   return lines;
 }
-
-using SubtaskKey = std::tuple<std::string, std::string, int>;
 
 constexpr size_t kEpisodes = 4;  // in the one house
 
@@ -144,7 +141,7 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   // each subtask and episode exactly once
   std::multiset<SubtaskKey> subtasks;
   for (const nlohmann::json& line : read_jsonl(out + "/subtasks.jsonl")) {
-    subtasks.insert({line.at("scene").get<std::string>(), line.at("episode").get<std::string>(), line.at("index").get<int>()});
+    subtasks.insert(subtask_key(line));
   }
   CHECK(subtasks.size() == static_cast<size_t>(total_subtasks));
   CHECK(std::set<SubtaskKey>(subtasks.begin(), subtasks.end()).size() == subtasks.size());

@@ -9,17 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "stegnav/core/image_io.hpp"
+#include "support/eval_runs.hpp"
 #include "support/mesh_builders.hpp"
-#include "support/run_command.hpp"
 #include "support/scene_files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
 namespace {
-
-CommandResult stegnav(const std::string& arguments) {
-  return run_command(shell_quote(stegnav_binary()) + " " + arguments);
-}
 
 // A room with a red box (instance 4) straight ahead of a camera at the origin.
 std::string write_box_room(const TempDir& dir) {
@@ -37,7 +33,7 @@ TEST_CASE("render cli: writes RGB, 16-bit depth and instance PNGs and meta.json"
   const std::string scene = write_box_room(dir);
   for (const std::string renderer : {"embree", "osmesa"}) {
     const std::string out = dir.path("out-" + renderer);
-    const CommandResult result = stegnav("render --scene " + shell_quote(scene) +
+    const CommandResult result = run_stegnav("render --scene " + shell_quote(scene) +
                                          " --position 0,1,0 --yaw 0 --pitch 0 --width 64 --height 48 --hfov 90"
                                          " --renderer " + renderer + " --out " + shell_quote(out));
     INFO(result.stderr_text);
@@ -64,7 +60,7 @@ TEST_CASE("render cli: writes RGB, 16-bit depth and instance PNGs and meta.json"
 TEST_CASE("render cli: bad input is one line naming the problem and exit code 1", "[cli]") {
   const TempDir dir;
   const CommandResult missing =
-      stegnav("render --scene " + shell_quote(dir.path("none.glb")) + " --position 0,1,0 --yaw 0 --out " +
+      run_stegnav("render --scene " + shell_quote(dir.path("none.glb")) + " --position 0,1,0 --yaw 0 --out " +
               shell_quote(dir.path("out")));
   CHECK(missing.exit_code == 1);
   CHECK_THAT(missing.stderr_text, Catch::Contains("none.glb") && Catch::Contains("cannot open file"));
@@ -72,22 +68,22 @@ TEST_CASE("render cli: bad input is one line naming the problem and exit code 1"
 
   const std::string scene = write_box_room(dir);
   const CommandResult bad_position =
-      stegnav("render --scene " + shell_quote(scene) + " --position 0,1 --yaw 0 --out " + shell_quote(dir.path("o")));
+      run_stegnav("render --scene " + shell_quote(scene) + " --position 0,1 --yaw 0 --out " + shell_quote(dir.path("o")));
   CHECK(bad_position.exit_code == 1);
   CHECK_THAT(bad_position.stderr_text, Catch::Contains("--position") && Catch::Contains("x,y,z"));
 
-  const CommandResult typo = stegnav("render --scene " + shell_quote(scene) + " --positon 0,1,0 --yaw 0");
+  const CommandResult typo = run_stegnav("render --scene " + shell_quote(scene) + " --positon 0,1,0 --yaw 0");
   CHECK(typo.exit_code == 1);
   CHECK_THAT(typo.stderr_text, Catch::Contains("--position"));
 
-  CHECK(stegnav("render --help").exit_code == 0);
-  CHECK(stegnav("no-such-command").exit_code == 2);
+  CHECK(run_stegnav("render --help").exit_code == 0);
+  CHECK(run_stegnav("no-such-command").exit_code == 2);
 }
 
 TEST_CASE("bench render cli: one JSON array covering three renderers and two sizes", "[cli]") {
   const TempDir dir;
   const std::string scene = write_box_room(dir);
-  const CommandResult result = stegnav("bench render --scene " + shell_quote(scene) + " --seconds 0.05 --json");
+  const CommandResult result = run_stegnav("bench render --scene " + shell_quote(scene) + " --seconds 0.05 --json");
   INFO(result.stderr_text);
   REQUIRE(result.exit_code == 0);
   const nlohmann::json rows = nlohmann::json::parse(result.stdout_text);

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stegnav/core/image_io.hpp"
-#include "support/run_command.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
@@ -20,35 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-CommandResult stegnav_in_source(const std::string& arguments) {
-  return run_command("cd " + shell_quote(source_dir()) + " && " + shell_quote(stegnav_binary()) + " " + arguments);
-}
-
-std::vector<nlohmann::json> jsonl(const std::string& path) {
-  std::vector<nlohmann::json> lines;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
-  }
-  return lines;
-}
-
 // one house, one episode and a frontier run on it, made once for this file
 const std::string& run_dir() {
   static TempDir dir("stegnav-trajectory-cli");
   static bool made = false;
   if (!made) {
     const std::string root = dir.root();
-    const CommandResult scenes = stegnav_in_source("gen-scenes --out " + shell_quote(root) +
-                                                   " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
-    INFO(scenes.stderr_text);
-    REQUIRE(scenes.exit_code == 0);
-    const CommandResult episodes = stegnav_in_source("gen-episodes --scenes " + shell_quote(root + "/scenes/val") +
-                                                     " --out " + shell_quote(root + "/episodes") +
-                                                     " --kind goat --episodes-per-scene 1 --seed 3");
-    INFO(episodes.stderr_text);
-    REQUIRE(episodes.exit_code == 0);
+    make_tiny_split(root, 1);
     const CommandResult eval = stegnav_in_source(
         "eval --config configs/default.json --agent frontier --max-episodes 1 --threads 1 --scenes " +
         shell_quote(root + "/scenes") + " --episodes " + shell_quote(root + "/episodes") + " --out " +
@@ -78,7 +56,7 @@ std::set<std::string> expected_maps(const std::string& run) {
   std::set<std::string> names;
   bool success_seen = false;
   std::set<std::string> categories_seen;
-  for (const nlohmann::json& line : jsonl(run + "/subtasks.jsonl")) {
+  for (const nlohmann::json& line : read_jsonl(run + "/subtasks.jsonl")) {
     if (names.size() == 6) break;
     const bool success = line.at("success").get<bool>();
     const std::string category = line.at("error_category").get<std::string>();

@@ -1,7 +1,9 @@
 #pragma once
 // Hand-made results for the eval tests: subtasks whose stored success agrees
-// with their record under the paper protocol (stop within 1.0 m).
+// with their record under the paper protocol (stop within 1.0 m), run
+// folders holding them, and a small paper table.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stegnav/dataset/metrics.hpp"
@@ -10,6 +12,7 @@
 #include "stegnav/eval/result_store.hpp"
 #include "stegnav/eval/run_summary.hpp"
 #include "stegnav/eval/subtask_result.hpp"
+#include "stegnav/eval/table_format.hpp"
 
 namespace stegnav::test {
 
@@ -105,6 +108,21 @@ inline void write_run(const std::string& dir, const eval::Manifest& manifest,
   eval::write_run_summary(dir, eval::summarise_run(store.subtasks(), store.episodes(),
                                                    dataset::success_protocol(manifest.protocol), manifest.profile,
                                                    wall_seconds));
+}
+
+// A table named "t" of three columns: `first` (without a header group),
+// then SR and SPL under the header group `group`.
+inline eval::Table three_column_table(std::string title, std::string caption, std::string group, std::string first,
+                                      std::vector<std::vector<eval::Cell>> rows, std::vector<size_t> rules_before) {
+  eval::Table t;
+  t.name = "t";
+  t.title = std::move(title);
+  t.caption = std::move(caption);
+  t.groups = {{"", 1}, {std::move(group), 2}};
+  t.columns = {std::move(first), "SR", "SPL"};
+  t.rows = std::move(rows);
+  t.rules_before = std::move(rules_before);
+  return t;
 }
 
 }  // namespace stegnav::test

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "eval/eval_fixtures.hpp"
 #include "stegnav/core/error.hpp"
@@ -18,6 +17,7 @@
 #include "stegnav/eval/report_index.hpp"
 #include "stegnav/eval/report_run.hpp"
 #include "stegnav/eval/report_site.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
@@ -25,13 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using eval::ErrorCategory;
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 size_t count_of(const std::string& text, const std::string& what) {
   size_t n = 0;
@@ -69,14 +62,9 @@ TEST_CASE("report: text from files is escaped for HTML", "[eval]") {
 }
 
 TEST_CASE("report: a paper table becomes an HTML table with its groups and marks", "[eval]") {
-  eval::Table table;
-  table.name = "t";
-  table.title = "Title <1>";
-  table.caption = "caption & more";
-  table.groups = {{"", 1}, {"Overall", 2}};
-  table.columns = {"Method", "SR", "SPL"};
-  table.rows = {{eval::Cell::of("a<b"), eval::Cell::mark(true), eval::Cell::mark(false)}};
-  table.rules_before = {0};
+  const eval::Table table = three_column_table("Title <1>", "caption & more", "Overall", "Method",
+                                               {{eval::Cell::of("a<b"), eval::Cell::mark(true), eval::Cell::mark(false)}},
+                                               {0});
   const std::string html = eval::table_html(table);
   CHECK(html.find("<caption><strong>Title &lt;1&gt;.</strong> caption &amp; more</caption>") != std::string::npos);
   CHECK(html.find("colspan=\"2\">Overall</th>") != std::string::npos);
@@ -94,14 +82,7 @@ TEST_CASE("report: the index has one filterable row per subtask line and a run w
   CHECK(output.runs == 1);
   CHECK(output.pages == 6);
   const std::string index = read_text(out + "/index.html");
-  const std::vector<std::string> lines = [&] {
-    std::vector<std::string> kept;
-    std::istringstream in(read_text(run + "/subtasks.jsonl"));
-    for (std::string line; std::getline(in, line);) {
-      if (!line.empty()) kept.push_back(line);
-    }
-    return kept;
-  }();
+  const std::vector<std::string> lines = non_empty_lines(read_text(run + "/subtasks.jsonl"));
   REQUIRE(lines.size() == 6);
   CHECK(count_of(index, "<tr data-scene=") == lines.size());
   // the three filters, and every row carries what they filter on

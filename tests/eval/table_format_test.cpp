@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "eval/eval_fixtures.hpp"
 #include "stegnav/eval/table_format.hpp"
 
 namespace stegnav::test {
@@ -7,16 +8,10 @@ namespace stegnav::test {
 namespace {
 
 eval::Table small_table() {
-  eval::Table t;
-  t.name = "t";
-  t.title = "Title";
-  t.caption = "runs 50% done_here";
-  t.groups = {{"", 1}, {"Scores", 2}};
-  t.columns = {"Name", "SR", "SPL"};
-  t.rows = {{eval::Cell::of("a, b | c_d"), eval::Cell::of("12.5"), eval::Cell::mark(true)},
-            {eval::Cell::of("e \"f\""), eval::Cell::of("0.0"), eval::Cell::mark(false)}};
-  t.rules_before = {1};
-  return t;
+  return three_column_table("Title", "runs 50% done_here", "Scores", "Name",
+                            {{eval::Cell::of("a, b | c_d"), eval::Cell::of("12.5"), eval::Cell::mark(true)},
+                             {eval::Cell::of("e \"f\""), eval::Cell::of("0.0"), eval::Cell::mark(false)}},
+                            {1});
 }
 
 }  // namespace

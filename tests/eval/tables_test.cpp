@@ -2,12 +2,11 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "eval/eval_fixtures.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/eval/tables.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
@@ -15,13 +14,6 @@ namespace {
 
 using dataset::Modality;
 using eval::ErrorCategory;
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string pct(double numerator, double denominator) {
   char text[32];

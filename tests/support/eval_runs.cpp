@@ -11,9 +11,17 @@
 
 namespace stegnav::test {
 
+CommandResult run_stegnav(const std::string& arguments) {
+  return run_command(shell_quote(stegnav_binary()) + " " + arguments);
+}
+
+std::string stegnav_in_source_command(const std::string& arguments, const std::string& environment) {
+  return "cd " + shell_quote(source_dir()) + " && " + environment + (environment.empty() ? "" : " ") +
+         shell_quote(stegnav_binary()) + " " + arguments;
+}
+
 CommandResult stegnav_in_source(const std::string& arguments, const std::string& environment) {
-  return run_command("cd " + shell_quote(source_dir()) + " && " + environment + (environment.empty() ? "" : " ") +
-                     shell_quote(stegnav_binary()) + " " + arguments);
+  return run_command(stegnav_in_source_command(arguments, environment));
 }
 
 void make_tiny_split(const std::string& root, int episodes_per_scene) {
@@ -47,13 +55,19 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-std::vector<nlohmann::json> read_jsonl(const std::string& path) {
-  std::vector<nlohmann::json> lines;
-  std::ifstream in(path);
+std::vector<std::string> non_empty_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
-    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
+    if (!line.empty()) lines.push_back(line);
   }
+  return lines;
+}
+
+std::vector<nlohmann::json> read_jsonl(const std::string& path) {
+  std::vector<nlohmann::json> lines;
+  for (const std::string& line : non_empty_lines(read_text(path))) lines.push_back(nlohmann::json::parse(line));
   return lines;
 }
 
@@ -67,11 +81,18 @@ std::vector<std::string> lines_without_clock(const std::string& path) {
   return lines;
 }
 
-nlohmann::json comparable_summary(const std::string& run_dir) {
-  nlohmann::json summary = nlohmann::json::parse(read_text(run_dir + "/summary.json"));
+SubtaskKey subtask_key(const nlohmann::json& line) {
+  return {line.at("scene").get<std::string>(), line.at("episode").get<std::string>(), line.at("index").get<int>()};
+}
+
+nlohmann::json summary_without_clock(nlohmann::json summary) {
   summary.erase("wall_seconds");
   summary.erase("timing");
   return summary;
+}
+
+nlohmann::json comparable_summary(const std::string& run_dir) {
+  return summary_without_clock(nlohmann::json::parse(read_text(run_dir + "/summary.json")));
 }
 
 std::vector<std::string> files_under(const std::string& dir) {

@@ -1,15 +1,7 @@
 #include "support/fault_server.hpp"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cctype>
 #include <chrono>
-#include <cstring>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -26,27 +18,6 @@ namespace stegnav::test {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string trim(const std::string& text) {
-  const size_t begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return "";
-  return text.substr(begin, text.find_last_not_of(" \t\r\n") - begin + 1);
-}
-
-std::string lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-bool send_all(int fd, const std::string& data) {
-  size_t sent = 0;
-  while (sent < data.size()) {
-    const ssize_t n = ::send(fd, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
-    if (n <= 0) return false;
-    sent += static_cast<size_t>(n);
-  }
-  return true;
-}
 
 std::uint64_t fnv1a(const std::string& text) {
   std::uint64_t hash = 0xcbf29ce484222325ull;
@@ -68,11 +39,6 @@ std::uint64_t mix64(std::uint64_t x) {
 double unit(std::uint64_t x) { return static_cast<double>(mix64(x) >> 11) * (1.0 / 9007199254740992.0); }
 
 enum class Fault { none, server_error, rate_limited, slow, garbage, dropped, garbled, malformed, unauthorized };
-
-struct Request {
-  std::map<std::string, std::string> headers;  // lower-case names
-  std::string body;
-};
 
 struct Reply {
   int status = 200;
@@ -148,19 +114,13 @@ const std::string& reask_prefix() {
 struct FaultServer::Impl {
   FaultServerOptions options;
   vlm::OfflineReasoner reasoner;
-  int listen_fd = -1;
-  int port = 0;
-  std::atomic<bool> stopping{false};
-  std::thread acceptor;
-  mutable std::mutex mutex;
-  std::condition_variable stop_signal;
-  std::vector<std::thread> workers;
-  std::vector<int> open_fds;
+  mutable std::mutex mutex;  // guards counts, forced_malformed and seen
   FaultCounts counts;
   std::atomic<int> arrivals{0};
   bool forced_malformed = false;
   // per body hash: how often seen, and the faults in a row it has had
   std::map<std::uint64_t, std::pair<int, int>> seen;
+  LoopbackListener listener;  // last: serves with the members above
 
   static vlm::OfflineReasonerConfig reasoner_config(const FaultServerOptions& options) {
     vlm::OfflineReasonerConfig config;
@@ -176,22 +136,18 @@ struct FaultServer::Impl {
     return encoding;
   }
 
-  explicit Impl(FaultServerOptions o) : options(std::move(o)), reasoner(reasoner_config(options), as_received()) {}
+  explicit Impl(FaultServerOptions o)
+      : options(std::move(o)),
+        reasoner(reasoner_config(options), as_received()),
+        listener("fault server", [this](int fd) { serve(fd); }) {}
 
-  // waits `ms` unless the server stops first; false when it stopped
-  bool sleep_ms(int ms) {
-    std::unique_lock<std::mutex> lock(mutex);
-    stop_signal.wait_for(lock, std::chrono::milliseconds(ms), [this] { return stopping.load(); });
-    return !stopping;
-  }
-
-  std::string key_seen(const Request& request) const {
+  std::string key_seen(const RecordedRequest& request) const {
     const auto header = request.headers.find("authorization");
     return header == request.headers.end() ? "(none)" : header->second;
   }
 
   // Chooses the fault of a request (under the lock) and counts what is known now.
-  Fault choose(const Request& request, int index, bool reask, bool after_garbled) {
+  Fault choose(const RecordedRequest& request, int index, bool reask, bool after_garbled) {
     std::lock_guard<std::mutex> lock(mutex);
     const std::uint64_t key = fnv1a(request.body);
     auto& [occurrence, in_a_row] = seen[key];
@@ -263,7 +219,7 @@ struct FaultServer::Impl {
   }
 
   // What to send for one request; `drop_kind` tells the caller to close.
-  Reply handle(const Request& request, int index, int on_connection, Clock::time_point read_at) {
+  Reply handle(const RecordedRequest& request, int index, int on_connection, Clock::time_point read_at) {
     const bool auth_ok = !options.expected_api_key.empty() &&
                          key_seen(request) == "Bearer " + options.expected_api_key;
     nlohmann::json body;
@@ -340,7 +296,7 @@ struct FaultServer::Impl {
                           "invalid_request_error");
       case Fault::slow: {
         Reply reply;
-        reply.drop = !sleep_ms(options.slow_ms);
+        reply.drop = !listener.wait_unless_stopped(options.slow_ms);
         if (!reply.drop) reply = answer(body, messages);  // the client has given up by now
         return reply;
       }
@@ -356,41 +312,11 @@ struct FaultServer::Impl {
     return reply;
   }
 
-  bool read_request(int fd, std::string* buffer, Request* request) {
-    char chunk[65536];
-    size_t head_end = std::string::npos;
-    while ((head_end = buffer->find("\r\n\r\n")) == std::string::npos) {
-      const ssize_t n = ::recv(fd, chunk, sizeof(chunk), 0);
-      if (n <= 0) return false;
-      buffer->append(chunk, static_cast<size_t>(n));
-    }
-    const std::string head = buffer->substr(0, head_end);
-    buffer->erase(0, head_end + 4);
-    for (size_t start = head.find("\r\n"); start != std::string::npos;) {
-      start += 2;
-      const size_t end = head.find("\r\n", start);
-      const std::string line = head.substr(start, end == std::string::npos ? std::string::npos : end - start);
-      const size_t colon = line.find(':');
-      if (colon != std::string::npos) request->headers[lower(trim(line.substr(0, colon)))] = trim(line.substr(colon + 1));
-      start = end;
-    }
-    const auto length = request->headers.find("content-length");
-    const size_t body_size = length == request->headers.end() ? 0 : std::stoul(length->second);
-    while (buffer->size() < body_size) {
-      const ssize_t n = ::recv(fd, chunk, sizeof(chunk), 0);
-      if (n <= 0) return false;
-      buffer->append(chunk, static_cast<size_t>(n));
-    }
-    request->body = buffer->substr(0, body_size);
-    buffer->erase(0, body_size);
-    return true;
-  }
-
   void serve(int fd) {
     std::string buffer;
-    for (int on_connection = 0; !stopping; ++on_connection) {
-      Request request;
-      if (!read_request(fd, &buffer, &request)) break;
+    for (int on_connection = 0; !listener.stopping(); ++on_connection) {
+      RecordedRequest request;
+      if (!read_http_request(fd, &buffer, &request)) break;
       const Clock::time_point read_at = Clock::now();
       const int index = arrivals++;  // arrival order, from 0
       Reply reply;
@@ -399,54 +325,19 @@ struct FaultServer::Impl {
       } catch (const std::exception& e) {
         reply = error_body(500, "Internal Server Error", cat("fault server threw: ", e.what()), "server_error");
       }
-      if (reply.drop || stopping) break;
-      std::string head = cat("HTTP/1.1 ", reply.status, " ", reply.reason, "\r\nContent-Type: ", reply.content_type, "\r\n",
-                             "Content-Length: ", reply.body.size(), "\r\n");
-      for (const auto& [name, value] : reply.headers) head += cat(name, ": ", value, "\r\n");
-      if (!send_all(fd, head + "\r\n" + reply.body)) break;
-    }
-    std::lock_guard<std::mutex> lock(mutex);
-    open_fds.erase(std::remove(open_fds.begin(), open_fds.end(), fd), open_fds.end());
-    ::close(fd);
-  }
-
-  void accept_loop() {
-    while (!stopping) {
-      pollfd waiting{listen_fd, POLLIN, 0};
-      if (::poll(&waiting, 1, 20) <= 0) continue;
-      const int fd = ::accept(listen_fd, nullptr, nullptr);
-      if (fd < 0) continue;
-      std::lock_guard<std::mutex> lock(mutex);
-      open_fds.push_back(fd);
-      workers.emplace_back([this, fd] { serve(fd); });
+      if (reply.drop || listener.stopping()) break;
+      const std::string head =
+          http_response_head(reply.status, reply.reason, reply.content_type, reply.body.size(), reply.headers);
+      if (!send_all(fd, head + reply.body)) break;
     }
   }
 };
 
-FaultServer::FaultServer(FaultServerOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {
-  Impl& s = *impl_;
-  s.listen_fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (s.listen_fd < 0) throw Error("fault server: socket() failed");
-  const int one = 1;
-  ::setsockopt(s.listen_fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
-  if (::bind(s.listen_fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) != 0 ||
-      ::listen(s.listen_fd, 64) != 0) {
-    ::close(s.listen_fd);
-    throw Error(cat("fault server: cannot listen on 127.0.0.1: ", std::strerror(errno)));
-  }
-  socklen_t length = sizeof(address);
-  ::getsockname(s.listen_fd, reinterpret_cast<sockaddr*>(&address), &length);
-  s.port = ntohs(address.sin_port);
-  s.acceptor = std::thread([&s] { s.accept_loop(); });
-}
+FaultServer::FaultServer(FaultServerOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
 
 FaultServer::~FaultServer() { stop(); }
 
-std::string FaultServer::base_url() const { return cat("http://127.0.0.1:", impl_->port, "/v1"); }
+std::string FaultServer::base_url() const { return impl_->listener.base_url(); }
 
 FaultCounts FaultServer::counts() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -462,20 +353,6 @@ const std::vector<std::string>& FaultServer::garbled_texts() {
   return texts;
 }
 
-void FaultServer::stop() {
-  Impl& s = *impl_;
-  if (s.stopping.exchange(true)) return;
-  { std::lock_guard<std::mutex> lock(s.mutex); }
-  s.stop_signal.notify_all();
-  if (s.acceptor.joinable()) s.acceptor.join();
-  ::close(s.listen_fd);
-  std::vector<std::thread> workers;
-  {
-    std::lock_guard<std::mutex> lock(s.mutex);
-    for (int fd : s.open_fds) ::shutdown(fd, SHUT_RDWR);
-    workers.swap(s.workers);
-  }
-  for (std::thread& worker : workers) worker.join();
-}
+void FaultServer::stop() { impl_->listener.stop(); }
 
 }  // namespace stegnav::test

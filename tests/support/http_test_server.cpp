@@ -29,17 +29,6 @@ std::string lower(std::string text) {
   return text;
 }
 
-// Sends everything (no SIGPIPE when the client has gone); false on failure.
-bool send_all(int fd, const std::string& data) {
-  size_t sent = 0;
-  while (sent < data.size()) {
-    const ssize_t n = ::send(fd, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
-    if (n <= 0) return false;
-    sent += static_cast<size_t>(n);
-  }
-  return true;
-}
-
 const char* reason_phrase(int status) {
   switch (status) {
     case 200: return "OK";
@@ -73,9 +62,9 @@ void parse_head(const std::string& head, RecordedRequest* request) {
 
 }  // namespace
 
-HttpTestServer::HttpTestServer(Handler handler) : handler_(std::move(handler)) {
+LoopbackListener::LoopbackListener(const std::string& who, ConnectionHandler serve) : serve_(std::move(serve)) {
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (listen_fd_ < 0) throw Error("http test server: socket() failed");
+  if (listen_fd_ < 0) throw Error(cat(who, ": socket() failed"));
   const int one = 1;
   ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
   sockaddr_in address{};
@@ -85,7 +74,7 @@ HttpTestServer::HttpTestServer(Handler handler) : handler_(std::move(handler)) {
   if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&address), sizeof(address)) != 0 ||
       ::listen(listen_fd_, 64) != 0) {
     ::close(listen_fd_);
-    throw Error(cat("http test server: cannot listen on 127.0.0.1: ", std::strerror(errno)));
+    throw Error(cat(who, ": cannot listen on 127.0.0.1: ", std::strerror(errno)));
   }
   socklen_t length = sizeof(address);
   ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&address), &length);
@@ -93,27 +82,17 @@ HttpTestServer::HttpTestServer(Handler handler) : handler_(std::move(handler)) {
   acceptor_ = std::thread([this] { accept_loop(); });
 }
 
-HttpTestServer::~HttpTestServer() { stop(); }
+LoopbackListener::~LoopbackListener() { stop(); }
 
-HttpTestServer::Handler HttpTestServer::sequence(std::vector<ScriptedResponse> responses) {
-  return [responses = std::move(responses)](const RecordedRequest&, int index) {
-    return responses.at(std::min(static_cast<size_t>(index), responses.size() - 1));
-  };
+std::string LoopbackListener::base_url() const { return cat("http://127.0.0.1:", port_, "/v1"); }
+
+bool LoopbackListener::wait_unless_stopped(int ms) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  stop_signal_.wait_for(lock, std::chrono::milliseconds(ms), [this] { return stopping_.load(); });
+  return !stopping_;
 }
 
-std::string HttpTestServer::base_url() const { return cat("http://127.0.0.1:", port_, "/v1"); }
-
-std::vector<RecordedRequest> HttpTestServer::requests() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return requests_;
-}
-
-int HttpTestServer::request_count() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return static_cast<int>(requests_.size());
-}
-
-void HttpTestServer::stop() {
+void LoopbackListener::stop() {
   if (stopping_.exchange(true)) return;
   { std::lock_guard<std::mutex> lock(mutex_); }  // a delayed worker is waiting or sees the flag
   stop_signal_.notify_all();
@@ -129,7 +108,7 @@ void HttpTestServer::stop() {
   for (std::thread& worker : workers) worker.join();
 }
 
-void HttpTestServer::accept_loop() {
+void LoopbackListener::accept_loop() {
   // poll with a short timeout so that stop() is noticed
   while (!stopping_) {
     pollfd waiting{listen_fd_, POLLIN, 0};
@@ -138,39 +117,21 @@ void HttpTestServer::accept_loop() {
     if (fd < 0) continue;
     std::lock_guard<std::mutex> lock(mutex_);
     open_fds_.push_back(fd);
-    workers_.emplace_back([this, fd] { serve(fd); });
+    workers_.emplace_back([this, fd] {
+      serve_(fd);
+      close_connection(fd);
+    });
   }
 }
 
-void HttpTestServer::serve(int fd) {
-  std::string buffer;
-  bool keep_open = true;
-  while (keep_open && !stopping_) {
-    RecordedRequest request;
-    if (!read_request(fd, &buffer, &request)) break;
-    int index = 0;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      index = static_cast<int>(requests_.size());
-      requests_.push_back(request);
-    }
-    const int now = ++in_flight_;
-    for (int seen = max_in_flight_; now > seen && !max_in_flight_.compare_exchange_weak(seen, now);) {
-    }
-    ScriptedResponse response;
-    try {
-      response = handler_(request, index);
-    } catch (const std::exception& e) {
-      response = error_reply(500, cat("test handler threw: ", e.what()));
-    }
-    act(fd, response, &keep_open);
-    --in_flight_;
-  }
-  close_connection(fd);
+void LoopbackListener::close_connection(int fd) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  open_fds_.erase(std::remove(open_fds_.begin(), open_fds_.end(), fd), open_fds_.end());
+  ::close(fd);
 }
 
-bool HttpTestServer::read_request(int fd, std::string* buffer, RecordedRequest* request) {
-  char chunk[8192];
+bool read_http_request(int fd, std::string* buffer, RecordedRequest* request) {
+  char chunk[65536];
   // the head, up to the blank line
   size_t head_end = std::string::npos;
   while ((head_end = buffer->find("\r\n\r\n")) == std::string::npos) {
@@ -193,33 +154,87 @@ bool HttpTestServer::read_request(int fd, std::string* buffer, RecordedRequest* 
   return true;
 }
 
-void HttpTestServer::act(int fd, const ScriptedResponse& response, bool* keep_open) {
-  if (response.delay_ms > 0) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    stop_signal_.wait_for(lock, std::chrono::milliseconds(response.delay_ms),
-                          [this] { return stopping_.load(); });
+bool send_all(int fd, const std::string& data) {
+  size_t sent = 0;
+  while (sent < data.size()) {
+    const ssize_t n = ::send(fd, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) return false;
+    sent += static_cast<size_t>(n);
   }
-  if (response.action == ScriptedResponse::Action::drop || stopping_) {
+  return true;
+}
+
+std::string http_response_head(int status, const std::string& reason, const std::string& content_type,
+                               size_t content_length, const std::vector<std::pair<std::string, std::string>>& headers) {
+  std::string head = cat("HTTP/1.1 ", status, " ", reason, "\r\n", "Content-Type: ", content_type, "\r\n",
+                         "Content-Length: ", content_length, "\r\n");
+  for (const auto& [name, value] : headers) head += cat(name, ": ", value, "\r\n");
+  return head + "\r\n";
+}
+
+HttpTestServer::HttpTestServer(Handler handler)
+    : handler_(std::move(handler)), listener_("http test server", [this](int fd) { serve(fd); }) {}
+
+HttpTestServer::~HttpTestServer() { stop(); }
+
+HttpTestServer::Handler HttpTestServer::sequence(std::vector<ScriptedResponse> responses) {
+  return [responses = std::move(responses)](const RecordedRequest&, int index) {
+    return responses.at(std::min(static_cast<size_t>(index), responses.size() - 1));
+  };
+}
+
+std::vector<RecordedRequest> HttpTestServer::requests() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return requests_;
+}
+
+int HttpTestServer::request_count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<int>(requests_.size());
+}
+
+void HttpTestServer::stop() { listener_.stop(); }
+
+void HttpTestServer::serve(int fd) {
+  std::string buffer;
+  bool keep_open = true;
+  while (keep_open && !listener_.stopping()) {
+    RecordedRequest request;
+    if (!read_http_request(fd, &buffer, &request)) break;
+    int index = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      index = static_cast<int>(requests_.size());
+      requests_.push_back(request);
+    }
+    const int now = ++in_flight_;
+    for (int seen = max_in_flight_; now > seen && !max_in_flight_.compare_exchange_weak(seen, now);) {
+    }
+    ScriptedResponse response;
+    try {
+      response = handler_(request, index);
+    } catch (const std::exception& e) {
+      response = error_reply(500, cat("test handler threw: ", e.what()));
+    }
+    act(fd, response, &keep_open);
+    --in_flight_;
+  }
+}
+
+void HttpTestServer::act(int fd, const ScriptedResponse& response, bool* keep_open) {
+  if (response.delay_ms > 0) listener_.wait_unless_stopped(response.delay_ms);
+  if (response.action == ScriptedResponse::Action::drop || listener_.stopping()) {
     *keep_open = false;
     return;
   }
-  std::string head = cat("HTTP/1.1 ", response.status, " ", reason_phrase(response.status), "\r\n",
-                         "Content-Type: application/json\r\n",
-                         "Content-Length: ", response.body.size(), "\r\n");
-  for (const auto& [name, value] : response.headers) head += cat(name, ": ", value, "\r\n");
-  head += "\r\n";
+  const std::string head = http_response_head(response.status, reason_phrase(response.status), "application/json",
+                                               response.body.size(), response.headers);
   if (response.action == ScriptedResponse::Action::truncate) {
     send_all(fd, head + response.body.substr(0, response.body.size() / 2));
     *keep_open = false;
     return;
   }
   *keep_open = send_all(fd, head + response.body);
-}
-
-void HttpTestServer::close_connection(int fd) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  open_fds_.erase(std::remove(open_fds_.begin(), open_fds_.end(), fd), open_fds_.end());
-  ::close(fd);
 }
 
 std::string chat_completion_body(const std::string& content, long prompt_tokens,
