@@ -5,12 +5,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <vector>
+
+#include "stegnav/core/atomic_file.hpp"
 
 namespace stegnav {
 namespace {
@@ -30,24 +29,7 @@ void write_mat(const std::string& path, const cv::Mat& mat) {
     throw Error(cat(path, ": cannot write image: ", e.what()));
   }
   if (!ok) throw Error(cat(path, ": cannot write image (cannot encode it as ", extension, ")"));
-  const std::string temporary = path + ".tmp";
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) throw Error(cat(path, ": cannot write image: ", std::strerror(errno)));
-  errno = 0;
-  bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  written = std::fflush(file) == 0 && written;
-  const int write_errno = errno;
-  written = std::fclose(file) == 0 && written;
-  const int error = write_errno != 0 ? write_errno : errno;
-  if (!written) {
-    std::remove(temporary.c_str());
-    throw Error(cat(path, ": cannot write image: ", error != 0 ? std::strerror(error) : "write failed"));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int rename_errno = errno;
-    std::remove(temporary.c_str());
-    throw Error(cat(path, ": cannot write image: ", std::strerror(rename_errno)));
-  }
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), "image");
 }
 
 RgbImage rgb_from_bgr_mat(const cv::Mat& decoded, const std::string& what) {

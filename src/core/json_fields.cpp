@@ -1,8 +1,7 @@
 #include "stegnav/core/json_fields.hpp"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
+#include "stegnav/core/atomic_file.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -26,28 +25,7 @@ nlohmann::json read_json_file(const std::string& path) {
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& value) {
-  // a failed write (full disk, read-only folder) removes the temporary file
-  // and leaves `path` as it was
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(cat(path, ": cannot open for writing: ", std::strerror(errno)));
-    errno = 0;
-    out << value.dump(2) << '\n';
-    out.flush();
-    if (out) out.close();
-    if (!out) {
-      const int error = errno;
-      out.close();
-      std::remove(temporary.c_str());
-      throw Error(cat(path, ": write failed: ", error != 0 ? std::strerror(error) : "disk full?"));
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temporary.c_str());
-    throw Error(cat(path, ": cannot replace file: ", std::strerror(error)));
-  }
+  write_file_atomically(path, value.dump(2) + "\n", "JSON");
 }
 
 JsonFields::JsonFields(const nlohmann::json& object, std::string source, std::string prefix)

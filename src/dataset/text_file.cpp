@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "stegnav/core/atomic_file.hpp"
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::dataset {
@@ -81,16 +82,7 @@ std::string read_text_file(const std::string& path) {
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-  const std::string bytes = ends_with(path, ".gz") ? gzip(text, path) : text;
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(cat(path, ": cannot open for writing"));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw Error(cat(path, ": write failed (disk full?)"));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) throw Error(cat(path, ": cannot replace file"));
+  write_file_atomically(path, ends_with(path, ".gz") ? gzip(text, path) : text, "file");
 }
 
 nlohmann::json read_json_text_file(const std::string& path) {

@@ -1,8 +1,8 @@
 #include "stegnav/eval/table_format.hpp"
 
 #include <cstdio>
-#include <fstream>
 
+#include "stegnav/core/atomic_file.hpp"
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::eval {
@@ -158,12 +158,7 @@ void write_table(const std::string& out_dir, const Table& table) {
   const std::pair<const char*, std::string> files[] = {
       {".csv", to_csv(table)}, {".md", to_markdown(table)}, {".tex", to_latex(table)}};
   for (const auto& [extension, text] : files) {
-    const std::string path = out_dir + "/" + table.name + extension;
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(cat(path, ": cannot open for writing"));
-    out << text;
-    out.flush();
-    if (!out) throw Error(cat(path, ": write failed (disk full?)"));
+    write_file_atomically(out_dir + "/" + table.name + extension, text, "table");
   }
 }
 
