@@ -5,6 +5,8 @@
 #   FUZZ_SECONDS=N                time per target (default 20: CI's short run)
 #   FUZZ_RUNS=N                   executions per target instead of a time
 #   JOBS=N                        build jobs (default 2)
+#   FUZZ_OPT="..."                optimisation and debug flags (default "-O2 -g",
+#                                 RelWithDebInfo's; .ci/run passes "-O1 -g1")
 # Inputs found to add coverage go to build-fuzz/corpus/<what>/ (the seeds in
 # the source tree stay as they are). A crash, leak, timeout or sanitizer
 # report leaves its input in build-fuzz/artifacts/<what>/ and fails the script.
@@ -21,6 +23,7 @@ fi
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${FUZZ_OPT:--O2 -g} -DNDEBUG" \
   -DSTEGNAV_FUZZ=ON -DSTEGNAV_BUILD_TESTS=OFF "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "$jobs" --target "${targets[@]/#/fuzz_}"
 
