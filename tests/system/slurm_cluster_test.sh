@@ -234,12 +234,17 @@ say "cluster up: munged in $((slurm_started - munge_started)) s, slurmctld and s
 # ---- 3. the split through Slurm: array of two shards, then the merge
 wait "$single_pid" || { cat "$tmp/single.log"; fail "the single-process stegnav eval failed"; }
 say "single-process eval done ($(elapsed))"
+# submit_split SECONDS OUT: the split through submit.sh --wait into OUT, ended
+# by `timeout` after SECONDS (exit 124)
+submit_split() {
+  STEGNAV="$stegnav" timeout "$1" bash "$source_dir/scripts/slurm/submit.sh" --scenes "$split/scenes" \
+    --episodes "$split/episodes" --out "$2" --shards "$shards" --threads 1 --wait --poll 1 \
+    -- "${eval_options[@]}"
+}
 runs="$tmp/runs"
 shards=2
 submit_started=$SECONDS
-STEGNAV="$stegnav" timeout 300 bash "$source_dir/scripts/slurm/submit.sh" --scenes "$split/scenes" \
-  --episodes "$split/episodes" --out "$runs/ok" --shards "$shards" --threads 1 --wait --poll 1 \
-  -- "${eval_options[@]}" >"$tmp/submit.log" 2>&1
+submit_split 300 "$runs/ok" >"$tmp/submit.log" 2>&1
 rc=$?
 cat "$tmp/submit.log"
 [ $rc -ne 124 ] || fail "submit.sh --wait: the array and the merge did not end within 300 s"
@@ -309,9 +314,7 @@ bad="$runs/bad"
 mkdir -p "$bad/shard-1of$shards"
 cp -r "$runs/ok/shard-0of$shards" "$bad/"           # task 0 resumes a finished shard
 echo "not a manifest" >"$bad/shard-1of$shards/manifest.json"  # task 1 fails to resume
-STEGNAV="$stegnav" timeout 180 bash "$source_dir/scripts/slurm/submit.sh" --scenes "$split/scenes" \
-  --episodes "$split/episodes" --out "$bad" --shards "$shards" --threads 1 --wait --poll 1 \
-  -- "${eval_options[@]}" >"$tmp/submit-bad.log" 2>&1
+submit_split 180 "$bad" >"$tmp/submit-bad.log" 2>&1
 rc=$?
 cat "$tmp/submit-bad.log"
 [ $rc -ne 124 ] || fail "submit.sh --wait with a failing task did not end within 180 s"
@@ -328,9 +331,7 @@ grep -q "merge job $merge_job cancelled: its dependency afterok:" "$tmp/submit-b
 
 # ---- 5. the cause fixed, the same command again: task 0 resumes, task 1 runs, the merge follows
 rm -r "$bad/shard-1of$shards"
-STEGNAV="$stegnav" timeout 180 bash "$source_dir/scripts/slurm/submit.sh" --scenes "$split/scenes" \
-  --episodes "$split/episodes" --out "$bad" --shards "$shards" --threads 1 --wait --poll 1 \
-  -- "${eval_options[@]}" >"$tmp/submit-again.log" 2>&1
+submit_split 180 "$bad" >"$tmp/submit-again.log" 2>&1
 rc=$?
 cat "$tmp/submit-again.log"
 [ $rc -eq 0 ] || fail "submit.sh --wait after fixing the failed task exited $rc"
