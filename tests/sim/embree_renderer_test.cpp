@@ -89,6 +89,38 @@ TEST_CASE("nothing hit reads depth 0, instance 0 and the background colour", "[s
   CHECK(frame.rgb.at(16, 16, 0) > 200);
 }
 
+TEST_CASE("every pixel of an odd-sized frame gets its depth, instance and headlight shade", "[sim]") {
+  // 37 x 23 leaves partial 4 x 4 packets on the right and bottom edges
+  test::TempDir dir;
+  TriangleMesh wall;
+  const auto material = test::add_material(&wall, "wall", Vec3f(0.5f, 1.0f, 0.25f));
+  test::add_quad(&wall, Vec3f(-20, -20, -3), Vec3f(20, -20, -3), Vec3f(20, 20, -3), Vec3f(-20, 20, -3), material);
+  const std::string path = test::write_hm3d_scene(dir.root(), "odd", wall, test::instances_by_material(wall, {1}),
+                                                  test::make_annotations({"wall"}));
+  auto caster = std::make_shared<const sim::RayCaster>(sim::load_scene(path));
+  sim::RenderConfig config;
+  config.ambient = 0.2;
+  auto renderer = sim::make_renderer(sim::RendererKind::embree, caster, config);
+  sim::Frame frame;
+  const int width = 37, height = 23;
+  const Camera camera = looking_along_minus_z(width, height, 100.0, Vec3f(0, 0, 0));
+  renderer->render(camera, &frame);
+  const double f = camera.intrinsics.focal_px();
+  int wrong = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      // the wall's normal is the optical axis: the cosine to the ray (a, b, -1)
+      const double a = (x + 0.5 - 0.5 * width) / f, b = (y + 0.5 - 0.5 * height) / f;
+      const double light = 0.2 + 0.8 / std::sqrt(a * a + b * b + 1.0);
+      const double base[3] = {0.5, 1.0, 0.25};
+      bool ok = std::fabs(frame.depth.at(x, y) - 3.0) < 1e-3 && frame.instance.at(x, y) == 1u;
+      for (int c = 0; c < 3; ++c) ok = ok && std::abs(frame.rgb.at(x, y, c) - std::lround(255.0 * base[c] * light)) <= 1;
+      if (!ok) ++wrong;
+    }
+  }
+  CHECK(wrong == 0);
+}
+
 TEST_CASE("instance ids come from the semantic pair", "[sim]") {
   test::TempDir dir;
   TriangleMesh mesh = test::make_room(8.0f, 8.0f, 3.0f, 0.1f);
