@@ -1,5 +1,6 @@
 // Kill and resume (issue 9, item 3b): `stegnav eval` killed with SIGKILL at
-// ten seeded random moments spread over an uninterrupted run's duration,
+// ten seeded random moments spread over an uninterrupted run's duration
+// (placed on the killed run's own progress: see below),
 // each kill followed by `stegnav eval ... --resume` (the next kill interrupts
 // the resumed run), then resumed to completion: no subtask or episode may be
 // lost or appear twice, and the final lines and summary must equal the
@@ -15,7 +16,6 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -64,21 +64,28 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   // the uninterrupted run, timed
   const std::string whole = dir.path("whole");
   double whole_seconds = 0.0;
+  double whole_cpu_seconds = 0.0;
   {
     BackgroundProcess run(eval_argv(dir.root(), whole, false),
                           {source_dir(), dir.path("whole.out"), dir.path("whole.err"), {}});
     REQUIRE(run.wait() == 0);
     whole_seconds = run.elapsed_seconds();
+    whole_cpu_seconds = run.cpu_seconds();
   }
   INFO(read_text(dir.path("whole.err")));
   REQUIRE(read_jsonl(whole + "/episodes.jsonl").size() == kEpisodes);
   const int total_subtasks = static_cast<int>(read_jsonl(whole + "/subtasks.jsonl").size());
-  // how long each episode took, and the rest (start, loading the scene, summary)
-  std::map<std::string, double> episode_seconds;
-  double start_seconds = whole_seconds;
+  // How much CPU each episode took, in the order they ran (one thread), and
+  // the rest (start, loading the scene, summary): the run's CPU time shared
+  // out as its episodes' wall_seconds share its wall time.
+  REQUIRE(whole_cpu_seconds > 0.0);
+  const double cpu_per_wall = whole_cpu_seconds / whole_seconds;
+  std::vector<std::pair<std::string, double>> episode_seconds;
+  double start_seconds = whole_cpu_seconds;
   for (const nlohmann::json& line : read_jsonl(whole + "/episodes.jsonl")) {
-    episode_seconds[line.at("episode").get<std::string>()] = line.at("wall_seconds").get<double>();
-    start_seconds -= line.at("wall_seconds").get<double>();
+    const double cpu = cpu_per_wall * line.at("wall_seconds").get<double>();
+    episode_seconds.emplace_back(line.at("episode").get<std::string>(), cpu);
+    start_seconds -= cpu;
   }
 
   // Each kill comes at a seeded fraction of the time the current run should
@@ -87,6 +94,12 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   // run. The ten fractions are one from each tenth of (0, 0.8), in a seeded
   // order, so that the moments spread from the start (reading and rewriting
   // the files on --resume) to the appends after the last episode left.
+  // Times are the killed run's CPU seconds (what the uninterrupted run
+  // used), not the wall clock, so a machine whose load changes between the
+  // runs does not move the moments. And a moment is placed on the run's own
+  // progress: one inside the i-th episode left (i > 0) waits for the run to
+  // finish the episode before it (its episodes.jsonl line), then for the
+  // part of episode i before the moment.
   std::mt19937_64 random(91);
   std::vector<double> fractions;
   for (int i = 0; i < 10; ++i) {
@@ -100,19 +113,42 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   double killed_seconds = 0.0;
   std::string log;
   for (size_t k = 0; k < fractions.size(); ++k) {
-    double expected = start_seconds;
     std::set<std::string> done;
     for (const nlohmann::json& line : whole_jsonl_lines(out + "/episodes.jsonl")) done.insert(line.at("episode").get<std::string>());
-    for (const auto& [episode, seconds] : episode_seconds) expected += done.count(episode) ? 0.0 : seconds;
-    const double delay = fractions[k] * expected;
+    std::vector<double> left;  // the times of the episodes this run will redo, in order
+    for (const auto& [episode, seconds] : episode_seconds) {
+      if (done.count(episode) == 0) left.push_back(seconds);
+    }
+    double expected = start_seconds;
+    for (double seconds : left) expected += seconds;
+    // the moment: after `wait_episodes` of this run's episodes, `delay` more
+    double moment = fractions[k] * expected;
+    size_t wait_episodes = 0;
+    double delay = moment;
+    if (moment > start_seconds) {
+      double t = moment - start_seconds;
+      for (size_t i = 0; i < left.size() && t >= left[i]; ++i) {
+        t -= left[i];
+        wait_episodes = i + 1;
+      }
+      delay = wait_episodes == 0 ? moment : t;
+    }
     const std::string err = dir.path("run" + std::to_string(k) + ".err");
     BackgroundProcess run(eval_argv(dir.root(), out, k > 0), {source_dir(), "", err, {}});
-    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    const size_t episodes_at_start = done.size();
+    while (wait_episodes > 0 && run.running() &&
+           whole_jsonl_lines(out + "/episodes.jsonl").size() < episodes_at_start + wait_episodes) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    const double anchor = wait_episodes > 0 ? run.cpu_seconds() : 0.0;
+    while (run.running() && run.cpu_seconds() < anchor + delay) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
     const bool was_running = run.running();
     run.send_signal(SIGKILL);
     const int code = run.wait();
     killed_seconds += run.elapsed_seconds();
-    INFO("run " << k << " after " << delay << " s: exit " << code << "\n" << read_text(err));
+    INFO("run " << k << " after " << delay << " CPU s: exit " << code << "\n" << read_text(err));
     if (was_running && code == 128 + SIGKILL) {
       ++killed;
     } else {
@@ -121,10 +157,12 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
     const int episodes = static_cast<int>(whole_jsonl_lines(out + "/episodes.jsonl").size());
     CHECK(episodes >= episodes_before);
     episodes_before = episodes;
-    char line[200];
-    std::snprintf(line, sizeof(line), "kill %zu at %.2f s (%.2f of the expected time): %s, %d episodes and %d subtask lines\n",
-                  k + 1, delay, fractions[k], code == 128 + SIGKILL ? "killed" : "had finished", episodes,
-                  static_cast<int>(whole_jsonl_lines(out + "/subtasks.jsonl").size()));
+    char line[240];
+    std::snprintf(line, sizeof(line),
+                  "kill %zu at %.2f of the expected time (%.2f CPU s after %zu of its episodes): %s after %.2f s, "
+                  "%d episodes and %d subtask lines\n",
+                  k + 1, fractions[k], delay, wait_episodes, code == 128 + SIGKILL ? "killed" : "had finished",
+                  run.elapsed_seconds(), episodes, static_cast<int>(whole_jsonl_lines(out + "/subtasks.jsonl").size()));
     log += line;
   }
   // then to completion
@@ -161,9 +199,11 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   CHECK(manifest.at("resumes").size() >= 1);
   CHECK(manifest.at("resumes").size() <= fractions.size());
 
-  std::printf("kill and resume: %zu episodes, %d subtasks; uninterrupted run %.2f s (start %.2f s); %d of 10 kills "
-              "interrupted a run (%.1f s of killed runs); last resume %.2f s; %zu resumes in the manifest\n%s",
-              kEpisodes, total_subtasks, whole_seconds, start_seconds, killed, killed_seconds, last_seconds,
+  std::printf("kill and resume: %zu episodes, %d subtasks; uninterrupted run %.2f s, %.2f CPU s (start %.2f CPU s); "
+              "%d of 10 kills interrupted a run (%.1f s of killed runs); last resume %.2f s; %zu resumes in the "
+              "manifest\n%s",
+              kEpisodes, total_subtasks, whole_seconds, whole_cpu_seconds, start_seconds, killed, killed_seconds,
+              last_seconds,
               manifest.at("resumes").size(), log.c_str());
 }
 

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,6 +10,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
 #include <thread>
 
 #include "stegnav/core/error.hpp"
@@ -75,10 +80,13 @@ bool BackgroundProcess::reap(bool block) {
   if (exit_code_ >= 0) return true;
   int status = 0;
   pid_t got = 0;
+  struct rusage usage {};
   do {
-    got = ::waitpid(pid_, &status, block ? 0 : WNOHANG);
+    got = ::wait4(pid_, &status, block ? 0 : WNOHANG, &usage);
   } while (got < 0 && errno == EINTR);
   if (got != pid_) return false;
+  cpu_seconds_ = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                 1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   if (WIFEXITED(status)) exit_code_ = WEXITSTATUS(status);
   else if (WIFSIGNALED(status)) exit_code_ = 128 + WTERMSIG(status);
   else exit_code_ = 255;
@@ -106,5 +114,23 @@ bool BackgroundProcess::wait_for(int timeout_ms) {
 }
 
 double BackgroundProcess::elapsed_seconds() const { return now_seconds() - started_; }
+
+double BackgroundProcess::cpu_seconds() {
+  if (!running()) return cpu_seconds_;
+  // utime and stime, fields 14 and 15 of /proc/<pid>/stat, in clock ticks;
+  // the command name (field 2) is in parentheses and may hold spaces
+  std::ifstream in("/proc/" + std::to_string(pid_) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t close = text.rfind(')');
+  if (close == std::string::npos) return cpu_seconds_;  // just ended: the last value read
+  std::istringstream fields(text.substr(close + 1));
+  std::string field;
+  double ticks = 0.0;
+  for (int i = 3; i <= 15 && fields >> field; ++i) {
+    if (i >= 14) ticks += std::stod(field);
+  }
+  cpu_seconds_ = ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
+  return cpu_seconds_;
+}
 
 }  // namespace stegnav::test

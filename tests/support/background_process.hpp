@@ -40,6 +40,10 @@ class BackgroundProcess {
   int exit_code() const { return exit_code_; }
   // Seconds since the start.
   double elapsed_seconds() const;
+  // CPU seconds (user + system) the child has used: read from /proc while it
+  // runs (in clock ticks, 10 ms), from wait4's rusage once reaped. Unlike
+  // the wall clock it hardly grows with the machine's load.
+  double cpu_seconds();
 
  private:
   bool reap(bool block);
@@ -47,6 +51,7 @@ class BackgroundProcess {
   pid_t pid_ = -1;
   int exit_code_ = -1;
   double started_ = 0.0;  // steady clock, seconds
+  double cpu_seconds_ = 0.0;
 };
 
 }  // namespace stegnav::test
