@@ -1,6 +1,8 @@
 #include "stegnav/eval/tables.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <functional>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -9,6 +11,7 @@
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/dataset/metrics.hpp"
 #include "stegnav/eval/bar_chart.hpp"
+#include "stegnav/eval/paired_comparison.hpp"
 #include "stegnav/eval/result_reader.hpp"
 #include "stegnav/eval/sweep_layout.hpp"
 
@@ -120,6 +123,7 @@ TableRun load_table_run(const std::string& run_dir) {
   if (std::filesystem::is_regular_file(summary_path)) {
     wall_seconds = read_json_file(summary_path).value("wall_seconds", 0.0);
   }
+  run.subtasks = results.subtasks;
   try {
     run.summary = summarise_run(results.subtasks, results.episodes, dataset::success_protocol(run.manifest.protocol),
                                 run.manifest.profile, wall_seconds);
@@ -256,6 +260,61 @@ Table ablation_targets_table(const std::vector<TableRun>& sweep_runs) {
     }
     table.rows.push_back(row);
   }
+  return table;
+}
+
+// "+9.3": a difference of fractions in percentage points, signed
+std::string signed_points(double difference) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%+.1f", 100.0 * difference);
+  return text;
+}
+
+Table ablation_paired_table(const std::vector<TableRun>& sweep_runs) {
+  const std::vector<const TableRun*> ordered = in_sweep_order(sweep_runs);
+  Table table;
+  table.name = "ablation_paired";
+  table.title = "Component ablation, paired by subtask";
+  table.caption = cat("Each step of the sweep compared on the subtasks both runs have: gained (failed before, "
+                      "succeeded after) and lost, McNemar's exact two-sided p on them, the SR and SPL differences "
+                      "in percentage points and the SPL difference's 95 % paired bootstrap interval (2000 "
+                      "resamples, seed 1). Not in the paper. ",
+                      run_conditions(sweep_runs));
+  table.groups = {{"", 3}, {"Subtasks", 3}, {"", 1}, {"Difference", 3}};
+  table.columns = {"From", "To", "Subset", "N", "Gained", "Lost", "McNemar p", "SR", "SPL", "SPL 95% CI"};
+  std::vector<std::pair<const TableRun*, const TableRun*>> steps;
+  for (size_t i = 1; i < ordered.size(); ++i) steps.emplace_back(ordered[i - 1], ordered[i]);
+  if (ordered.size() > 2) steps.emplace_back(ordered.front(), ordered.back());
+  using Keep = std::function<bool(const SubtaskResult&)>;
+  std::vector<std::pair<std::string, Keep>> subsets;
+  for (dataset::Modality m : dataset::kModalities) {
+    subsets.emplace_back(m == dataset::Modality::description ? "Language" : m == dataset::Modality::object ? "Object" : "Image",
+                         [m](const SubtaskResult& r) { return r.record.modality == m; });
+  }
+  subsets.emplace_back("First target", [](const SubtaskResult& r) { return !r.repeated_target; });
+  subsets.emplace_back("Repeated target", [](const SubtaskResult& r) { return r.repeated_target; });
+  subsets.emplace_back("Overall", Keep());
+  for (const auto& [before, after] : steps) {
+    table.rules_before.push_back(table.rows.size());
+    for (const auto& [name, keep] : subsets) {
+      const PairedComparison c = compare_paired(before->subtasks, after->subtasks, keep);
+      char p[32];
+      std::snprintf(p, sizeof(p), "%.3f", c.mcnemar_p);
+      std::vector<Cell> row = {Cell::of(before->label), Cell::of(after->label), Cell::of(name),
+                               Cell::of(std::to_string(c.pairs)), Cell::of(std::to_string(c.gained)),
+                               Cell::of(std::to_string(c.lost))};
+      if (c.pairs == 0) {
+        for (int i = 0; i < 4; ++i) row.push_back(Cell::of(kNone));
+      } else {
+        row.push_back(Cell::of(p));
+        row.push_back(Cell::of(signed_points(c.delta_sr)));
+        row.push_back(Cell::of(signed_points(c.delta_spl)));
+        row.push_back(Cell::of(cat("[", signed_points(c.delta_spl_low), ", ", signed_points(c.delta_spl_high), "]")));
+      }
+      table.rows.push_back(row);
+    }
+  }
+  if (!table.rules_before.empty()) table.rules_before.erase(table.rules_before.begin());  // none above the first
   return table;
 }
 
@@ -396,6 +455,7 @@ TablesOutput write_tables(const std::vector<std::string>& run_dirs, const std::s
   if (!sweep_runs.empty()) {
     emit(ablation_table(sweep_runs));
     emit(ablation_targets_table(sweep_runs));
+    if (sweep_runs.size() >= 2) emit(ablation_paired_table(sweep_runs));
   }
   if (!error_runs.empty()) {
     emit(error_table(error_runs));

@@ -174,6 +174,32 @@ TEST_CASE("tables: the ablation rows split by first and repeated targets", "[eva
   CHECK(std::filesystem::exists(dir.path("t/ablation_targets.tex")));
 }
 
+TEST_CASE("tables: the ablation steps compared subtask by subtask", "[eval]") {
+  const TempDir dir;
+  const std::string sweep = dir.path("sweep");
+  // run b (none) and run a (full) share s0/e0 subtasks 0, 1, 2: none solves
+  // 0 only, full 0 and 2 (SPL 1.0 and 0.5 against 1.0 for none's 0)
+  write_run(sweep + "/full", manifest_of("stegnav", "full"), run_a(), 1.0);
+  write_run(sweep + "/none", manifest_of("stegnav", "none"), run_b(), 1.0);
+  nlohmann::json configs = nlohmann::json::array();
+  for (const char* name : {"full", "none"}) {
+    configs.push_back({{"name", name}, {"description", ""}, {"components", nlohmann::json::object()},
+                       {"folder", name}, {"summary", nullptr}});
+  }
+  write_json_file(sweep + "/sweep.json", {{"settings", nlohmann::json::object()}, {"configs", configs}});
+  eval::write_tables({}, sweep, dir.path("t"));
+  const std::string md = read_text(dir.path("t/ablation_paired.md"));
+  INFO(md);
+  // the paired subtasks: s0/e0/0 object (both succeed), s0/e0/1 object (both
+  // fail), s0/e0/2 description (gained); full's s1 subtasks are not in none
+  CHECK(md.find("| none | full | Object | 2 | 0 | 0 | 1.000 | +0.0 |") != std::string::npos);
+  CHECK(md.find("| none | full | Language | 1 | 1 | 0 | 1.000 | +100.0 |") != std::string::npos);
+  CHECK(md.find("| none | full | Image | 0 | 0 | 0 | -- | -- | -- | -- |") != std::string::npos);
+  CHECK(md.find("| none | full | Overall | 3 | 1 | 0 | 1.000 | +33.3 |") != std::string::npos);
+  CHECK(std::filesystem::exists(dir.path("t/ablation_paired.tex")));
+  CHECK(std::filesystem::exists(dir.path("t/ablation_paired.csv")));
+}
+
 TEST_CASE("tables: a run without a manifest is an error naming it", "[eval]") {
   const TempDir dir;
   std::filesystem::create_directories(dir.path("empty"));

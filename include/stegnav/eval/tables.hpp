@@ -4,6 +4,8 @@
 //   main_results   Table 1: SR and SPL overall and per modality, per run
 //   objectnav      Table 2: SR and SPL of objectnav-protocol runs
 //   ablation       Table 3: the sweep's configs none .. full with their components
+//   ablation_targets, ablation_paired  (not in the paper) the sweep split by
+//                  target history, and its steps compared subtask by subtask
 //   errors         the error-analysis figure as a table: failures per category
 // each as CSV, Markdown and LaTeX; plus errors.png and sr_spl.png. The
 // paper's own figures appear as rows (or columns) labelled "paper (reported)".
@@ -12,6 +14,7 @@
 
 #include "stegnav/eval/manifest.hpp"
 #include "stegnav/eval/run_summary.hpp"
+#include "stegnav/eval/subtask_result.hpp"
 #include "stegnav/eval/table_format.hpp"
 
 namespace stegnav::eval {
@@ -22,6 +25,7 @@ struct TableRun {
   std::string label;   // "agent (ablation)" from the manifest, else the folder's name
   Manifest manifest;
   RunSummary summary;  // recomputed from the done episodes' lines
+  std::vector<SubtaskResult> subtasks;  // the done episodes' subtask lines (for paired comparisons)
 };
 
 // Throws stegnav::Error naming the folder when its manifest or lines are bad.
@@ -34,6 +38,11 @@ Table objectnav_table(const std::vector<TableRun>& runs);
 // `sweep_runs` in any order with their sweep config names as manifest.ablation
 // or folder names; rows come out in sweep_configs() order.
 Table ablation_table(const std::vector<TableRun>& sweep_runs);
+// Not in the paper: each step of the sweep (none to sg, ..., sg+qig+ofg to
+// full, and none to full) compared subtask by subtask per modality and
+// target history: gained, lost, McNemar's exact p, the SR and SPL
+// differences and the SPL difference's 95 % bootstrap interval.
+Table ablation_paired_table(const std::vector<TableRun>& sweep_runs);
 Table error_table(const std::vector<TableRun>& runs);
 
 struct TablesOutput {
