@@ -18,6 +18,9 @@ manifest.json, subtasks.jsonl and episodes.jsonl; summaries are recomputed):
                  run under the objectnav protocol (Table 1)
   objectnav      SR and SPL of the objectnav-protocol runs (Table 2)
   ablation       the sweep's configs none, sg, sg+qig, sg+qig+ofg, full (Table 3)
+  ablation_targets  (not in the paper) the sweep on first and repeated targets
+  ablation_paired   (not in the paper) each step of the sweep compared subtask
+                 by subtask: gained, lost, McNemar p, SPL difference and its CI
   errors         failed subtasks per primary cause (the error-analysis figure)
 each as DIR/<name>.csv, .md and .tex (booktabs), plus DIR/errors.png and
 DIR/sr_spl.png. A table without runs is not written. The paper's own figures
