@@ -275,10 +275,11 @@ Table ablation_paired_table(const std::vector<TableRun>& sweep_runs) {
   Table table;
   table.name = "ablation_paired";
   table.title = "Component ablation, paired by subtask";
+  const PairedOptions bootstrap;
   table.caption = cat("Each step of the sweep compared on the subtasks both runs have: gained (failed before, "
                       "succeeded after) and lost, McNemar's exact two-sided p on them, the SR and SPL differences "
-                      "in percentage points and the SPL difference's 95 % paired bootstrap interval (2000 "
-                      "resamples, seed 1). Not in the paper. ",
+                      "in percentage points and the SPL difference's 95 % paired bootstrap interval (",
+                      bootstrap.resamples, " resamples, seed ", bootstrap.seed, "). Not in the paper. ",
                       run_conditions(sweep_runs));
   table.groups = {{"", 3}, {"Subtasks", 3}, {"", 1}, {"Difference", 3}};
   table.columns = {"From", "To", "Subset", "N", "Gained", "Lost", "McNemar p", "SR", "SPL", "SPL 95% CI"};
@@ -297,7 +298,7 @@ Table ablation_paired_table(const std::vector<TableRun>& sweep_runs) {
   for (const auto& [before, after] : steps) {
     table.rules_before.push_back(table.rows.size());
     for (const auto& [name, keep] : subsets) {
-      const PairedComparison c = compare_paired(before->subtasks, after->subtasks, keep);
+      const PairedComparison c = compare_paired(before->subtasks, after->subtasks, keep, bootstrap);
       char p[32];
       std::snprintf(p, sizeof(p), "%.3f", c.mcnemar_p);
       std::vector<Cell> row = {Cell::of(before->label), Cell::of(after->label), Cell::of(name),
