@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 
 #include "eval/eval_fixtures.hpp"
 #include "stegnav/core/json_fields.hpp"
@@ -45,6 +46,16 @@ std::vector<std::vector<eval::SubtaskResult>> run_b() {
       make_subtask("s0", "e0", 2, Modality::description, false, 2.0, 3.0, ErrorCategory::memory_recall_failure),
       make_subtask("s0", "e0", 3, Modality::image, false, 2.0, 3.0, ErrorCategory::none)};
   return {e};
+}
+
+// sweep.json listing `names`, each config's run in the folder of its name
+void write_sweep_json(const std::string& sweep, std::initializer_list<const char*> names) {
+  nlohmann::json configs = nlohmann::json::array();
+  for (const char* name : names) {
+    configs.push_back({{"name", name}, {"description", ""}, {"components", nlohmann::json::object()},
+                       {"folder", name}, {"summary", nullptr}});
+  }
+  write_json_file(sweep + "/sweep.json", {{"settings", nlohmann::json::object()}, {"configs", configs}});
 }
 
 }  // namespace
@@ -156,12 +167,7 @@ TEST_CASE("tables: the ablation rows split by first and repeated targets", "[eva
   full[1][1].repeated_target = true;  // success, SPL 0.8
   write_run(sweep + "/full", manifest_of("stegnav", "full"), full, 1.0);
   write_run(sweep + "/none", manifest_of("stegnav", "none"), run_b(), 1.0);
-  nlohmann::json configs = nlohmann::json::array();
-  for (const char* name : {"none", "full"}) {
-    configs.push_back({{"name", name}, {"description", ""}, {"components", nlohmann::json::object()},
-                       {"folder", name}, {"summary", nullptr}});
-  }
-  write_json_file(sweep + "/sweep.json", {{"settings", nlohmann::json::object()}, {"configs", configs}});
+  write_sweep_json(sweep, {"none", "full"});
   eval::write_tables({}, sweep, dir.path("t"));
   const std::string md = read_text(dir.path("t/ablation_targets.md"));
   // full: first 3 (one success, SPL 0.5), repeated 2 (both, SPL 1.0 and 0.8)
@@ -181,12 +187,7 @@ TEST_CASE("tables: the ablation steps compared subtask by subtask", "[eval]") {
   // 0 only, full 0 and 2 (SPL 1.0 and 0.5 against 1.0 for none's 0)
   write_run(sweep + "/full", manifest_of("stegnav", "full"), run_a(), 1.0);
   write_run(sweep + "/none", manifest_of("stegnav", "none"), run_b(), 1.0);
-  nlohmann::json configs = nlohmann::json::array();
-  for (const char* name : {"full", "none"}) {
-    configs.push_back({{"name", name}, {"description", ""}, {"components", nlohmann::json::object()},
-                       {"folder", name}, {"summary", nullptr}});
-  }
-  write_json_file(sweep + "/sweep.json", {{"settings", nlohmann::json::object()}, {"configs", configs}});
+  write_sweep_json(sweep, {"full", "none"});
   eval::write_tables({}, sweep, dir.path("t"));
   const std::string md = read_text(dir.path("t/ablation_paired.md"));
   INFO(md);
