@@ -296,7 +296,7 @@ Table ablation_paired_table(const std::vector<TableRun>& sweep_runs) {
   subsets.emplace_back("Repeated target", [](const SubtaskResult& r) { return r.repeated_target; });
   subsets.emplace_back("Overall", Keep());
   for (const auto& [before, after] : steps) {
-    table.rules_before.push_back(table.rows.size());
+    if (!table.rows.empty()) table.rules_before.push_back(table.rows.size());  // a rule between steps
     for (const auto& [name, keep] : subsets) {
       const PairedComparison c = compare_paired(before->subtasks, after->subtasks, keep, bootstrap);
       char p[32];
@@ -315,7 +315,6 @@ Table ablation_paired_table(const std::vector<TableRun>& sweep_runs) {
       table.rows.push_back(row);
     }
   }
-  if (!table.rules_before.empty()) table.rules_before.erase(table.rules_before.begin());  // none above the first
   return table;
 }
 
