@@ -1,5 +1,6 @@
 #include "stegnav/eval/batch_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -182,12 +183,14 @@ RunSummary run_evaluation(const EvalOptions& options) {
     if (!store.episode_done(EpisodeKey{e.scene_id, e.episode_id.str()})) todo.push_back(job);
   }
   ProgressReporter progress(jobs.size(), subtasks_total);
+  size_t resumed_subtasks = 0;
   {
     size_t successes = 0;
     double spl = 0.0;
     const std::vector<SubtaskResult> done = store.subtasks();
     for (const SubtaskResult& s : done) successes += s.success, spl += s.spl;
     progress.add_resumed(store.finished_episodes().size(), done.size(), successes, spl);
+    resumed_subtasks = done.size();
   }
 
   // scenes are loaded once and shared read-only
@@ -308,6 +311,8 @@ RunSummary run_evaluation(const EvalOptions& options) {
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   RunSummary summary = summarise_run(store.subtasks(), store.episodes(), protocol, config.profile, wall);
+  // the clock ran for this process only: its rate is over what it ran
+  summary.timed_subtasks -= std::min(summary.timed_subtasks, resumed_subtasks);
   write_run_summary(options.out_dir, summary);
   return summary;
 }

@@ -16,11 +16,26 @@
 namespace stegnav::eval {
 namespace {
 
-double shard_wall_seconds(const std::string& run_dir) {
+// A shard's clock: its wall time and the subtasks that time covers (all of
+// its subtasks, unless its last process was a resume). Nothing without a
+// summary (a shard still running or killed).
+struct ShardClock {
+  double wall_seconds = 0.0;
+  size_t timed_subtasks = 0;
+};
+
+ShardClock shard_clock(const std::string& run_dir, size_t subtasks) {
   const std::string path = run_dir + "/" + kSummaryFile;
-  if (!std::filesystem::is_regular_file(path)) return 0.0;
+  if (!std::filesystem::is_regular_file(path)) return {};
   const nlohmann::json summary = read_json_file(path);
-  return summary.value("wall_seconds", 0.0);
+  ShardClock clock;
+  clock.wall_seconds = summary.value("wall_seconds", 0.0);
+  clock.timed_subtasks = subtasks;
+  const auto timing = summary.find("timing");
+  if (timing != summary.end() && timing->is_object()) {
+    clock.timed_subtasks = timing->value("timed_subtasks", subtasks);
+  }
+  return clock;
 }
 
 }  // namespace
@@ -59,7 +74,10 @@ MergeReport merge_runs(const std::vector<std::string>& run_dirs, const std::stri
   std::vector<EpisodeResult> episodes;
   std::map<SubtaskKey, std::string> folder_of_subtask;
   std::map<EpisodeKey, std::string> folder_of_episode;
+  // the shards ran side by side: the merged run took the longest one's time
+  // and its rate is every timed subtask over that
   double wall_seconds = 0.0;
+  size_t timed_subtasks = 0;
   for (const std::string& dir : run_dirs) {
     const RunResults results = read_run_results(dir);
     report.dropped_lines += results.torn_subtask_line + results.torn_episode_line + results.dropped_subtask_lines +
@@ -81,7 +99,9 @@ MergeReport merge_runs(const std::vector<std::string>& run_dirs, const std::stri
       }
       episodes.push_back(e);
     }
-    wall_seconds = std::max(wall_seconds, shard_wall_seconds(dir));
+    const ShardClock clock = shard_clock(dir, results.subtasks.size());
+    wall_seconds = std::max(wall_seconds, clock.wall_seconds);
+    timed_subtasks += clock.timed_subtasks;
   }
   if (report.dropped_lines > 0) {
     log_warn("merge: ", report.dropped_lines, " torn or partial line(s) in the shards were left out");
@@ -109,8 +129,9 @@ MergeReport merge_runs(const std::vector<std::string>& run_dirs, const std::stri
     for (const EpisodeResult& e : episodes) store.append_episode(e);
   }
   write_manifest(out_dir, merged);
-  const RunSummary summary =
+  RunSummary summary =
       summarise_run(subtasks, episodes, dataset::success_protocol(merged.protocol), merged.profile, wall_seconds);
+  summary.timed_subtasks = std::min(timed_subtasks, summary.timed_subtasks);
   write_run_summary(out_dir, summary);
   report.episodes = episodes.size();
   report.subtasks = subtasks.size();

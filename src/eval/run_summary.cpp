@@ -64,6 +64,7 @@ RunSummary summarise_run(std::vector<SubtaskResult> subtasks, const std::vector<
     if (m->count > 0) m->success_rate /= m->count, m->spl /= m->count;
   }
   summary.metrics = dataset::summarise(records, protocol);
+  summary.timed_subtasks = summary.metrics.subtask_mean.count;
   return summary;
 }
 
@@ -79,7 +80,7 @@ nlohmann::json to_json(const RunSummary& s) {
     categories[std::string(to_string(category))] = s.failures_by_category.at(category);
   }
   categories["unclassified"] = s.failures_by_category.at(ErrorCategory::none);
-  const double per_hour = s.wall_seconds > 0.0 ? s.metrics.subtask_mean.count * 3600.0 / s.wall_seconds : 0.0;
+  const double per_hour = s.wall_seconds > 0.0 ? s.timed_subtasks * 3600.0 / s.wall_seconds : 0.0;
   return {{"profile", s.profile},
           {"protocol", to_json(s.metrics.protocol)},
           {"episodes", s.metrics.episodes},
@@ -104,7 +105,10 @@ nlohmann::json to_json(const RunSummary& s) {
           {"crashed_subtasks", s.crashed_subtasks},
           {"crashed_episodes", s.crashed_episodes},
           {"wall_seconds", s.wall_seconds},
-          {"timing", {{"subtask_seconds", s.subtask_seconds}, {"subtasks_per_hour", per_hour}}}};
+          {"timing",
+           {{"subtask_seconds", s.subtask_seconds},
+            {"timed_subtasks", s.timed_subtasks},
+            {"subtasks_per_hour", per_hour}}}};
 }
 
 nlohmann::json comparable_summary(nlohmann::json summary) {

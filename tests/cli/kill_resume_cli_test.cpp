@@ -165,7 +165,12 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
                   run.elapsed_seconds(), episodes, static_cast<int>(whole_jsonl_lines(out + "/subtasks.jsonl").size()));
     log += line;
   }
-  // then to completion
+  // then to completion; the subtasks of the episodes finished before it are
+  // not timed again
+  long subtasks_before_last = 0;
+  for (const nlohmann::json& line : read_jsonl(out + "/episodes.jsonl")) {
+    subtasks_before_last += line.at("subtasks").get<long>();
+  }
   const auto started = std::chrono::steady_clock::now();
   const CommandResult last = stegnav_in_source("eval --config configs/default.json --scenes " +
                                                shell_quote(dir.path("scenes")) + " --episodes " +
@@ -194,6 +199,11 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   CHECK(lines_without_clock(out + "/subtasks.jsonl") == lines_without_clock(whole + "/subtasks.jsonl"));
   CHECK(lines_without_clock(out + "/episodes.jsonl") == lines_without_clock(whole + "/episodes.jsonl"));
   CHECK(comparable_summary(out) == comparable_summary(whole));
+  // the rate of the last resume is over the subtasks it ran itself
+  const nlohmann::json resumed_timing = nlohmann::json::parse(read_text(out + "/summary.json")).at("timing");
+  const nlohmann::json whole_timing = nlohmann::json::parse(read_text(whole + "/summary.json")).at("timing");
+  CHECK(whole_timing.at("timed_subtasks").get<long>() == total_subtasks);
+  CHECK(resumed_timing.at("timed_subtasks").get<long>() == total_subtasks - subtasks_before_last);
   // the manifest lists the resumes (not those killed before they rewrote it)
   const nlohmann::json manifest = nlohmann::json::parse(read_text(out + "/manifest.json"));
   CHECK(manifest.at("resumes").size() >= 1);

@@ -27,6 +27,8 @@ TEST_CASE("merge: two shards merged equal the single run", "[eval]") {
   const nlohmann::json single = read_json_file(dir.path("single/summary.json"));
   CHECK(eval::comparable_summary(merged) == eval::comparable_summary(single));
   CHECK(merged.at("wall_seconds") == 50.0);  // the longer shard
+  CHECK(merged.at("timing").at("timed_subtasks") == 18);
+  CHECK(merged.at("timing").at("subtasks_per_hour").get<double>() == Approx(18 * 3600.0 / 50.0));
   // the lines too, sorted like the single run's
   const eval::RunResults a = eval::read_run_results(dir.path("merged"));
   const eval::RunResults b = eval::read_run_results(dir.path("single"));
@@ -37,6 +39,22 @@ TEST_CASE("merge: two shards merged equal the single run", "[eval]") {
   REQUIRE(manifest.merged_from.size() == 2);
   CHECK(manifest.merged_from[0].folder == dir.path("shard1"));
   CHECK(manifest.merged_from[0].shard.index == 1);
+}
+
+TEST_CASE("merge: a resumed shard's rate counts only what its last process ran", "[eval]") {
+  const TempDir dir;
+  const auto episodes = make_episodes(2, 2);  // 4 episodes of 3 subtasks
+  write_run(dir.path("shard0"), make_manifest("paper", {0, 2}), {episodes[0], episodes[2]}, 30.0);
+  write_run(dir.path("shard1"), make_manifest("paper", {1, 2}), {episodes[1], episodes[3]}, 20.0);
+  // shard 0's last process resumed after its first episode: it timed 3 of its 6
+  nlohmann::json resumed = read_json_file(dir.path("shard0/summary.json"));
+  resumed["timing"]["timed_subtasks"] = 3;
+  write_json_file(dir.path("shard0/summary.json"), resumed);
+  eval::merge_runs({dir.path("shard0"), dir.path("shard1")}, dir.path("merged"));
+  const nlohmann::json merged = read_json_file(dir.path("merged/summary.json"));
+  CHECK(merged.at("subtasks") == 12);
+  CHECK(merged.at("timing").at("timed_subtasks") == 9);
+  CHECK(merged.at("timing").at("subtasks_per_hour").get<double>() == Approx(9 * 3600.0 / 30.0));
 }
 
 TEST_CASE("merge: a subtask in two shards is an error naming both", "[eval]") {

@@ -41,6 +41,10 @@ struct RunSummary {
   dataset::MeanScores repeated_targets;  // subtasks with SubtaskResult::repeated_target
   double subtask_seconds = 0.0;         // sum of the subtasks' own wall times (in seconds)
   double wall_seconds = 0.0;            // the run's elapsed time (in seconds), given by the caller
+  // subtasks the timed process ran: all of them, but on --resume only those
+  // it ran itself (wall_seconds is that process's), so subtasks_per_hour is
+  // a rate the machine really reached; summarise_run sets it to the count
+  size_t timed_subtasks = 0;
 };
 
 // Throws stegnav::Error when a line's stored success disagrees with its
@@ -55,7 +59,8 @@ RunSummary summarise_run(std::vector<SubtaskResult> subtasks, const std::vector<
 // high_level_steps, vlm {calls, prompt_tokens, completion_tokens, tokens,
 // retries, fallbacks}, failures, error_categories {<category>: count,
 // unclassified: count}, crashed_subtasks, crashed_episodes, wall_seconds,
-// timing {subtask_seconds, subtasks_per_hour}.
+// timing {subtask_seconds, timed_subtasks, subtasks_per_hour =
+// timed_subtasks an hour of wall_seconds}.
 nlohmann::json to_json(const RunSummary& summary);
 // The summary without its clock-dependent keys (wall_seconds, timing).
 nlohmann::json comparable_summary(nlohmann::json summary);
