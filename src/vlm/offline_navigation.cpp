@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "vlm/offline_graph.hpp"
@@ -108,9 +109,12 @@ struct Pick {
 std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const Context& context, bool qualify,
                                 bool any_reachability = false) {
   const OfflineNavigationWeights& w = context.config.navigation;
-  std::set<int> revisited;
+  // events that already went to each object: the penalty grows with their
+  // number, so with nothing left to explore the choice moves on to the next
+  // candidate instead of re-picking the one verification just rejected
+  std::map<int, int> visits;
   for (const GraphEvent& e : graph.events) {
-    if (e.target == "object" && !e.outcome.empty()) revisited.insert(e.target_id);
+    if (e.target == "object" && !e.outcome.empty()) ++visits[e.target_id];
   }
   std::set<int> anchored;
   for (const GraphAnchor& a : graph.anchors) {
@@ -123,7 +127,9 @@ std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const
     if (match <= 0.0 || (!any_reachability && o.reachable == std::optional<bool>(false))) continue;
     std::string how;
     double relevance = match * object_relevance(o, graph, goal, context, &how);
-    if (revisited.count(o.id) > 0) relevance -= w.revisit_penalty;
+    const auto visited = visits.find(o.id);
+    const int times = visited == visits.end() ? 0 : visited->second;
+    relevance -= w.revisit_penalty * times;
     const bool anchor = anchored.count(o.id) > 0;
     if (anchor) relevance += w.anchor_bonus;
     if (qualify && relevance < w.relevance_threshold) continue;
@@ -133,7 +139,8 @@ std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const
     std::string reason = cat(o.category, " object ", o.id, ": ", how);
     if (o.path_cost_m) reason += cat(", path ", fixed2(*o.path_cost_m), " m");
     if (anchor) reason += ", as a historical anchor";
-    if (revisited.count(o.id) > 0) reason += ", visited before";
+    if (times == 1) reason += ", visited before";
+    if (times > 1) reason += cat(", visited ", times, " times before");
     best = Pick{cat("Object ", o.id), reason, score};
   }
   return best;

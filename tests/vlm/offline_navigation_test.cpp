@@ -164,3 +164,35 @@ TEST_CASE("navigation picks an unreachable target object when nothing else is le
   CHECK(choice.target == NavigationChoice::Target::object);
   CHECK((choice.id == 12 || choice.id == 13));
 }
+
+TEST_CASE("navigation with nothing to explore moves on from a candidate verification rejected", "[vlm][offline]") {
+  Graph g;
+  g.objects = {"Object 12: chair, room bedroom, position (1.20, -3.10, 0.45), reachable yes, path cost 0.40 m",
+               "Object 13: chair, room kitchen, position (5.20, 1.10, 0.45), reachable yes, path cost 6.00 m"};
+  const std::string rejected_12 =
+      "Event 1: Object 12, from (1.23, -4.50) to (1.20, -3.50), travelled 1.00 m, regions [bedroom], outcome rejected";
+  const std::string rejected_13 =
+      "Event 2: Object 13, from (1.20, -3.50) to (5.00, 0.50), travelled 6.20 m, regions [kitchen], outcome rejected";
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    // no frontier: the nearer chair first
+    g.events = {};
+    CHECK(ask(navigation(g, "Can you find the chair?"), seed).id == 12);
+    // 12 rejected: the other chair, though farther, rather than 12 again
+    g.events = {rejected_12};
+    CHECK(ask(navigation(g, "Can you find the chair?"), seed).id == 13);
+    // both rejected once: back to the nearer one
+    g.events = {rejected_12, rejected_13};
+    CHECK(ask(navigation(g, "Can you find the chair?"), seed).id == 12);
+    // 12 rejected twice, 13 once: 13
+    g.events = {rejected_12, rejected_13,
+                "Event 3: Object 12, from (5.00, 0.50) to (1.20, -3.50), travelled 6.20 m, regions [bedroom], outcome rejected"};
+    CHECK(ask(navigation(g, "Can you find the chair?"), seed).id == 13);
+  }
+  // a frontier, when there is one, still comes before the rejected candidate
+  g.objects.pop_back();
+  g.events = {rejected_12};
+  g.frontiers = kFrontiers;
+  const NavigationChoice explore = ask(navigation(g, "Can you find the chair?"));
+  CHECK(explore.target == NavigationChoice::Target::frontier);
+  CHECK(explore.id == 3);
+}
