@@ -122,6 +122,65 @@ double gain_m2(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells,
   return unexplored * r * r;
 }
 
+// The unexplored area a region opens onto, in cells: the unexplored cells
+// (outside the grid included) within `dilation_m` of the region that its
+// cells reach through unexplored cells (4-connected), so unexplored space
+// behind a wall beside the region does not count. This is what 3D-Mem's
+// frontier size counts (the unexplored cells of the frontier area), and what
+// min_cells is compared with: a doorway onto an unseen room passes, a speck
+// left unseen between two rays does not.
+int opening_cells(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells, double dilation_m) {
+  const double r = grid.resolution_m();
+  const int reach = static_cast<int>(std::floor(dilation_m / r + 1e-4));
+  int col_lo = cells.front().col, col_hi = col_lo, row_lo = cells.front().row, row_hi = row_lo;
+  for (const CellIndex& c : cells) {
+    col_lo = std::min(col_lo, c.col);
+    col_hi = std::max(col_hi, c.col);
+    row_lo = std::min(row_lo, c.row);
+    row_hi = std::max(row_hi, c.row);
+  }
+  // one cell more than the dilation on each side, so the region's own
+  // 4-neighbours are inside the window even with no dilation
+  col_lo -= reach + 1;
+  row_lo -= reach + 1;
+  const int w = col_hi + reach + 1 - col_lo + 1, h = row_hi + reach + 1 - row_lo + 1;
+  std::vector<std::pair<int, int>> disc;
+  for (int dz = -reach; dz <= reach; ++dz) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      if (std::hypot(dx, dz) * r <= dilation_m + 1e-4 * r) disc.emplace_back(dx, dz);
+    }
+  }
+  // 1: unexplored and within the dilation; 2: reached
+  std::vector<std::uint8_t> state(static_cast<size_t>(w) * h, 0);
+  const auto local = [&](CellIndex c) { return static_cast<size_t>(c.row - row_lo) * w + (c.col - col_lo); };
+  const auto unexplored = [&](CellIndex c) { return !grid.contains(c) || grid.at(c) == Cell::unexplored; };
+  for (const CellIndex& c : cells) {
+    for (const auto& [dx, dz] : disc) {
+      const CellIndex d{c.col + dx, c.row + dz};
+      if (unexplored(d)) state[local(d)] = 1;
+    }
+  }
+  std::vector<CellIndex> stack;
+  for (const CellIndex& c : cells) {
+    for (int k = 0; k < 4; ++k) {
+      const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+      if (state[local(nb)] == 1) state[local(nb)] = 2, stack.push_back(nb);
+    }
+  }
+  int count = 0;
+  while (!stack.empty()) {
+    const CellIndex c = stack.back();
+    stack.pop_back();
+    ++count;
+    for (int k = 0; k < 4; ++k) {
+      const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+      if (nb.col < col_lo || nb.row < row_lo || nb.col >= col_lo + w || nb.row >= row_lo + h) continue;
+      if (state[local(nb)] == 1) state[local(nb)] = 2, stack.push_back(nb);
+    }
+  }
+  return count;
+}
+
 // Ids from the previous call's regions: closest centre pairs first.
 void assign_ids(std::vector<Frontier>* regions, const std::vector<Frontier>& previous, double match_m) {
   int next = 0;
@@ -220,7 +279,7 @@ std::vector<Frontier> extract_frontiers(const GridPlanner& planner, const Fronti
   std::vector<std::vector<CellIndex>> regions;
   for (std::vector<CellIndex>& cluster : components(grid, label, 1)) {
     for (std::vector<CellIndex>& part : split_by_angle(grid, std::move(cluster), agent, config.max_span_deg)) {
-      if (static_cast<int>(part.size()) >= config.min_cells) regions.push_back(std::move(part));
+      if (opening_cells(grid, part, config.gain_dilation_m) >= config.min_cells) regions.push_back(std::move(part));
     }
   }
   std::sort(regions.begin(), regions.end(), [&](const std::vector<CellIndex>& a, const std::vector<CellIndex>& b) {

@@ -63,14 +63,18 @@ TEST_CASE("frontiers: a ring around the agent is cut into sectors of at most 150
   CHECK(extract_frontiers(planner, config).size() == 1);
 }
 
-TEST_CASE("frontiers: openings of a walled room, and the minimum size", "[mapping]") {
-  // a room (rows/cols 5..34 free) walled in, with openings to unexplored
-  // space of 25 cells (top wall) and 15 cells (right wall)
+TEST_CASE("frontiers: the minimum size counts the unexplored area an opening leads to", "[mapping]") {
+  // a room (rows/cols 5..34 free) walled in, with a 25-cell opening in the
+  // top wall onto the unexplored space around it, a 15-cell niche in the
+  // right wall closed behind (15 unexplored cells), and one unexplored speck
+  // in the room (left unseen between two rays)
   OccupancyGrid2D grid = filled(40, 40, Cell::unexplored);
   set_block(&grid, 4, 35, 4, 35, Cell::occupied);
   set_block(&grid, 5, 34, 5, 34, Cell::free);
   set_block(&grid, 8, 32, 4, 4, Cell::unexplored);
   set_block(&grid, 35, 35, 10, 24, Cell::unexplored);
+  set_block(&grid, 36, 36, 9, 25, Cell::occupied);
+  set_block(&grid, 20, 20, 28, 28, Cell::unexplored);
   const GridPlanner planner(grid, center(20, 20));
   FrontierConfig goat;  // min_cells 20
   const std::vector<Frontier> big = extract_frontiers(planner, goat);
@@ -89,6 +93,27 @@ TEST_CASE("frontiers: openings of a walled room, and the minimum size", "[mappin
   CHECK(both[0].id == FrontierId{0});
   CHECK(both[1].id == FrontierId{1});
   for (const Frontier& f : both) CHECK(f.reachable);
+  // the speck (4 frontier cells round 1 unexplored cell) only at min_cells 1
+  FrontierConfig any;
+  any.min_cells = 1;
+  CHECK(extract_frontiers(planner, any).size() == 3);
+}
+
+TEST_CASE("frontiers: a doorway onto an unseen room is kept though its edge is short", "[mapping]") {
+  // a walled room with a 0.9 m doorway (9 cells) in its right wall; nothing
+  // past it has been seen. Its frontier edge is 9 cells, under min_cells 20,
+  // but it opens onto far more than 20 unexplored cells.
+  OccupancyGrid2D grid = filled(60, 40, Cell::unexplored);
+  set_block(&grid, 4, 35, 4, 35, Cell::occupied);
+  set_block(&grid, 5, 34, 5, 34, Cell::free);
+  set_block(&grid, 35, 35, 15, 23, Cell::unexplored);
+  const GridPlanner planner(grid, center(20, 20));
+  const std::vector<Frontier> frontiers = extract_frontiers(planner, FrontierConfig{});
+  REQUIRE(frontiers.size() == 1);
+  CHECK(frontiers[0].size_cells == 9);
+  CHECK(frontiers[0].center_cell.col == 34);
+  CHECK(frontiers[0].center_cell.row == 19);
+  CHECK(frontiers[0].reachable);
 }
 
 TEST_CASE("frontiers: gain is the unexplored area within the 1 m dilation", "[mapping]") {

@@ -12,7 +12,14 @@
 //  3. a region whose cells span more than max_span_deg around the agent
 //     (angular extent seen from the agent's position) is cut into
 //     ceil(span / max_span_deg) equal angular sectors, each re-clustered;
-//  4. regions smaller than min_cells are dropped;
+//  4. a region is dropped when the unexplored area it opens onto is under
+//     min_cells cells: the unexplored cells (outside the grid included)
+//     within gain_dilation_m of it that its cells reach through unexplored
+//     cells. That is the size 3D-Mem, whose settings the paper's appendix
+//     uses, compares with its minimum (the unexplored cells of the frontier
+//     area), rather than the length of the edge: a 0.9 m doorway onto an
+//     unseen room (a 9-cell edge) is kept, a speck left unseen between two
+//     rays or a shallow niche is not;
 //  5. per region: centre (the region cell nearest to its centroid, so it
 //     lies on the frontier), gain (unexplored area within gain_dilation_m of
 //     any region cell, outside the grid included), approach cell (the
@@ -35,7 +42,8 @@ struct FrontierId {
 };
 
 struct FrontierConfig {
-  int min_cells = 20;           // smaller regions are dropped: 20 for GOAT-Bench, 10 for ObjectNav (HM3D), >= 1
+  int min_cells = 20;           // regions opening onto fewer unexplored cells are dropped (step 4):
+                                // 20 for GOAT-Bench, 10 for ObjectNav (HM3D), >= 1
   double max_span_deg = 150.0;  // a region spanning more around the agent is subdivided, in (0, 360]
   double gain_dilation_m = 1.0;  // gain = unexplored area within this distance of the region (in metres), in [0, 10]
   double approach_radius_m = 1.0;  // a reachable cell this close to the centre makes the region reachable
