@@ -85,40 +85,63 @@ std::vector<std::vector<CellIndex>> split_by_angle(const OccupancyGrid2D& grid, 
   return out;
 }
 
+// A local window over the cells' bounding box, grown by `margin` cells on
+// each side, with the offsets of a disc of `dilation_m` (cell-centre
+// distance) to stamp into it.
+struct DilationWindow {
+  int col_lo = 0, row_lo = 0, w = 0, h = 0;
+  std::vector<std::pair<int, int>> disc;
+
+  DilationWindow(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells, double dilation_m,
+                 int extra_margin) {
+    const double r = grid.resolution_m();
+    const int reach = static_cast<int>(std::floor(dilation_m / r + 1e-4));  // r is a float: 0.1f
+    const int margin = reach + extra_margin;
+    int col_hi = cells.front().col, row_hi = cells.front().row;
+    col_lo = col_hi;
+    row_lo = row_hi;
+    for (const CellIndex& c : cells) {
+      col_lo = std::min(col_lo, c.col);
+      col_hi = std::max(col_hi, c.col);
+      row_lo = std::min(row_lo, c.row);
+      row_hi = std::max(row_hi, c.row);
+    }
+    col_lo -= margin;
+    row_lo -= margin;
+    w = col_hi + margin - col_lo + 1;
+    h = row_hi + margin - row_lo + 1;
+    for (int dz = -reach; dz <= reach; ++dz) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        if (std::hypot(dx, dz) * r <= dilation_m + 1e-4 * r) disc.emplace_back(dx, dz);
+      }
+    }
+  }
+  bool contains(CellIndex c) const {
+    return c.col >= col_lo && c.row >= row_lo && c.col < col_lo + w && c.row < row_lo + h;
+  }
+  size_t local(CellIndex c) const { return static_cast<size_t>(c.row - row_lo) * w + (c.col - col_lo); }
+  size_t size() const { return static_cast<size_t>(w) * h; }
+};
+
+bool unexplored_or_outside(const OccupancyGrid2D& grid, CellIndex c) {
+  return !grid.contains(c) || grid.at(c) == Cell::unexplored;
+}
+
 // Unexplored area (in square metres) within `dilation_m` of the cells (cell
 // centre distances); cells outside the grid count as unexplored.
 double gain_m2(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells, double dilation_m) {
-  const double r = grid.resolution_m();
-  const int reach = static_cast<int>(std::floor(dilation_m / r + 1e-4));  // r is a float: 0.1f
-  int col_lo = cells.front().col, col_hi = col_lo, row_lo = cells.front().row, row_hi = row_lo;
-  for (const CellIndex& c : cells) {
-    col_lo = std::min(col_lo, c.col);
-    col_hi = std::max(col_hi, c.col);
-    row_lo = std::min(row_lo, c.row);
-    row_hi = std::max(row_hi, c.row);
-  }
-  col_lo -= reach;
-  row_lo -= reach;
-  const int w = col_hi + reach - col_lo + 1, h = row_hi + reach - row_lo + 1;
-  // the dilation, stamped into a local mask
-  std::vector<std::pair<int, int>> disc;
-  for (int dz = -reach; dz <= reach; ++dz) {
-    for (int dx = -reach; dx <= reach; ++dx) {
-      if (std::hypot(dx, dz) * r <= dilation_m + 1e-4 * r) disc.emplace_back(dx, dz);
-    }
-  }
-  std::vector<std::uint8_t> in(static_cast<size_t>(w) * h, 0);
-  for (const CellIndex& c : cells) {
-    for (const auto& [dx, dz] : disc) in[static_cast<size_t>(c.row + dz - row_lo) * w + (c.col + dx - col_lo)] = 1;
-  }
+  const DilationWindow window(grid, cells, dilation_m, 0);
+  std::vector<std::uint8_t> in(window.size(), 0);
   size_t unexplored = 0;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      if (!in[static_cast<size_t>(y) * w + x]) continue;
-      const CellIndex c{x + col_lo, y + row_lo};
-      if (!grid.contains(c) || grid.at(c) == Cell::unexplored) ++unexplored;
+  for (const CellIndex& c : cells) {
+    for (const auto& [dx, dz] : window.disc) {
+      const CellIndex d{c.col + dx, c.row + dz};
+      if (in[window.local(d)]) continue;
+      in[window.local(d)] = 1;
+      if (unexplored_or_outside(grid, d)) ++unexplored;
     }
   }
+  const double r = grid.resolution_m();
   return unexplored * r * r;
 }
 
@@ -130,53 +153,31 @@ double gain_m2(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells,
 // min_cells is compared with: a doorway onto an unseen room passes, a speck
 // left unseen between two rays does not.
 int opening_cells(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells, double dilation_m) {
-  const double r = grid.resolution_m();
-  const int reach = static_cast<int>(std::floor(dilation_m / r + 1e-4));
-  int col_lo = cells.front().col, col_hi = col_lo, row_lo = cells.front().row, row_hi = row_lo;
-  for (const CellIndex& c : cells) {
-    col_lo = std::min(col_lo, c.col);
-    col_hi = std::max(col_hi, c.col);
-    row_lo = std::min(row_lo, c.row);
-    row_hi = std::max(row_hi, c.row);
-  }
-  // one cell more than the dilation on each side, so the region's own
-  // 4-neighbours are inside the window even with no dilation
-  col_lo -= reach + 1;
-  row_lo -= reach + 1;
-  const int w = col_hi + reach + 1 - col_lo + 1, h = row_hi + reach + 1 - row_lo + 1;
-  std::vector<std::pair<int, int>> disc;
-  for (int dz = -reach; dz <= reach; ++dz) {
-    for (int dx = -reach; dx <= reach; ++dx) {
-      if (std::hypot(dx, dz) * r <= dilation_m + 1e-4 * r) disc.emplace_back(dx, dz);
-    }
-  }
+  // one cell more than the dilation, so the region's own 4-neighbours are
+  // inside the window even with no dilation
+  const DilationWindow window(grid, cells, dilation_m, 1);
   // 1: unexplored and within the dilation; 2: reached
-  std::vector<std::uint8_t> state(static_cast<size_t>(w) * h, 0);
-  const auto local = [&](CellIndex c) { return static_cast<size_t>(c.row - row_lo) * w + (c.col - col_lo); };
-  const auto unexplored = [&](CellIndex c) { return !grid.contains(c) || grid.at(c) == Cell::unexplored; };
+  std::vector<std::uint8_t> state(window.size(), 0);
   for (const CellIndex& c : cells) {
-    for (const auto& [dx, dz] : disc) {
+    for (const auto& [dx, dz] : window.disc) {
       const CellIndex d{c.col + dx, c.row + dz};
-      if (unexplored(d)) state[local(d)] = 1;
+      if (unexplored_or_outside(grid, d)) state[window.local(d)] = 1;
     }
   }
   std::vector<CellIndex> stack;
-  for (const CellIndex& c : cells) {
+  const auto reach_from = [&](CellIndex c) {
     for (int k = 0; k < 4; ++k) {
       const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
-      if (state[local(nb)] == 1) state[local(nb)] = 2, stack.push_back(nb);
+      if (window.contains(nb) && state[window.local(nb)] == 1) state[window.local(nb)] = 2, stack.push_back(nb);
     }
-  }
+  };
+  for (const CellIndex& c : cells) reach_from(c);
   int count = 0;
   while (!stack.empty()) {
     const CellIndex c = stack.back();
     stack.pop_back();
     ++count;
-    for (int k = 0; k < 4; ++k) {
-      const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
-      if (nb.col < col_lo || nb.row < row_lo || nb.col >= col_lo + w || nb.row >= row_lo + h) continue;
-      if (state[local(nb)] == 1) state[local(nb)] = 2, stack.push_back(nb);
-    }
+    reach_from(c);
   }
   return count;
 }

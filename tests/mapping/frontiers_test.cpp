@@ -34,6 +34,15 @@ OccupancyGrid2D free_square() {
   return grid;
 }
 
+// A room (rows/cols 5..34 free) walled in (rows/cols 4 and 35), in
+// unexplored space.
+OccupancyGrid2D walled_room(int cols) {
+  OccupancyGrid2D grid = filled(cols, 40, Cell::unexplored);
+  set_block(&grid, 4, 35, 4, 35, Cell::occupied);
+  set_block(&grid, 5, 34, 5, 34, Cell::free);
+  return grid;
+}
+
 }  // namespace
 
 TEST_CASE("frontiers: a ring around the agent is cut into sectors of at most 150 degrees", "[mapping]") {
@@ -64,13 +73,10 @@ TEST_CASE("frontiers: a ring around the agent is cut into sectors of at most 150
 }
 
 TEST_CASE("frontiers: the minimum size counts the unexplored area an opening leads to", "[mapping]") {
-  // a room (rows/cols 5..34 free) walled in, with a 25-cell opening in the
-  // top wall onto the unexplored space around it, a 15-cell niche in the
+  // the walled room with a 25-cell opening in the top wall onto the unexplored space around it, a 15-cell niche in the
   // right wall closed behind (15 unexplored cells), and one unexplored speck
   // in the room (left unseen between two rays)
-  OccupancyGrid2D grid = filled(40, 40, Cell::unexplored);
-  set_block(&grid, 4, 35, 4, 35, Cell::occupied);
-  set_block(&grid, 5, 34, 5, 34, Cell::free);
+  OccupancyGrid2D grid = walled_room(40);
   set_block(&grid, 8, 32, 4, 4, Cell::unexplored);
   set_block(&grid, 35, 35, 10, 24, Cell::unexplored);
   set_block(&grid, 36, 36, 9, 25, Cell::occupied);
@@ -103,9 +109,7 @@ TEST_CASE("frontiers: a doorway onto an unseen room is kept though its edge is s
   // a walled room with a 0.9 m doorway (9 cells) in its right wall; nothing
   // past it has been seen. Its frontier edge is 9 cells, under min_cells 20,
   // but it opens onto far more than 20 unexplored cells.
-  OccupancyGrid2D grid = filled(60, 40, Cell::unexplored);
-  set_block(&grid, 4, 35, 4, 35, Cell::occupied);
-  set_block(&grid, 5, 34, 5, 34, Cell::free);
+  OccupancyGrid2D grid = walled_room(60);
   set_block(&grid, 35, 35, 15, 23, Cell::unexplored);
   const GridPlanner planner(grid, center(20, 20));
   const std::vector<Frontier> frontiers = extract_frontiers(planner, FrontierConfig{});
@@ -160,9 +164,7 @@ TEST_CASE("frontiers: a frontier behind a gap narrower than the body is found bu
 }
 
 TEST_CASE("frontiers: ids follow the regions from one call to the next", "[mapping]") {
-  OccupancyGrid2D grid = filled(40, 40, Cell::unexplored);
-  set_block(&grid, 4, 35, 4, 35, Cell::occupied);
-  set_block(&grid, 5, 34, 5, 34, Cell::free);
+  OccupancyGrid2D grid = walled_room(40);
   set_block(&grid, 8, 32, 4, 4, Cell::unexplored);
   set_block(&grid, 35, 35, 10, 24, Cell::unexplored);
   FrontierConfig config;
