@@ -98,6 +98,12 @@ double object_relevance(const GraphObject& o, const EventGraph& graph, const Goa
   return w.unknown_relevance;
 }
 
+// Outcomes (lower case) of an object event that got to the object, or
+// failed to, without a verified stop.
+bool ended_without_success(const std::string& outcome) {
+  return outcome == "rejected" || outcome == "blocked" || outcome == "unreachable" || outcome == "lost";
+}
+
 struct Pick {
   std::string first_line;
   std::string reason;
@@ -109,12 +115,15 @@ struct Pick {
 std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const Context& context, bool qualify,
                                 bool any_reachability = false) {
   const OfflineNavigationWeights& w = context.config.navigation;
-  // events that already went to each object: the penalty grows with their
+  // events that ended at each object without success (verification
+  // rejected it, or it could not be reached): the penalty grows with their
   // number, so with nothing left to explore the choice moves on to the next
-  // candidate instead of re-picking the one verification just rejected
+  // candidate instead of re-picking the one verification just rejected. An
+  // event still on its way there (committed, or cut short by the budget) is
+  // progress, not a visit.
   std::map<int, int> visits;
   for (const GraphEvent& e : graph.events) {
-    if (e.target == "object" && !e.outcome.empty()) ++visits[e.target_id];
+    if (e.target == "object" && ended_without_success(e.outcome)) ++visits[e.target_id];
   }
   std::set<int> anchored;
   for (const GraphAnchor& a : graph.anchors) {

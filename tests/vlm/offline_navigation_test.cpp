@@ -196,3 +196,25 @@ TEST_CASE("navigation with nothing to explore moves on from a candidate verifica
   CHECK(explore.target == NavigationChoice::Target::frontier);
   CHECK(explore.id == 3);
 }
+
+TEST_CASE("navigation keeps heading for an object a committed event is still on its way to", "[vlm][offline]") {
+  // the commitment to chair 12 ran out of motion segments on the way: it is
+  // progress, not a visit, so 12 keeps its full relevance over the nearer,
+  // weaker 13 and a frontier
+  Graph g;
+  g.modality = "description";
+  g.objects = {
+      "Object 12: chair, room bedroom, position (9.20, -3.10, 0.45), relevance 0.95, description \"red chair\", reachable yes, path cost 9.00 m",
+      "Object 13: chair, room kitchen, position (2.20, 1.10, 0.45), relevance 0.60, description \"blue chair\", reachable yes, path cost 1.50 m"};
+  g.frontiers = kFrontiers;
+  const std::string question = "Can you find the chair exactly described as: \"the red chair\"?";
+  g.events = {"Event 1: Object 12, from (0.00, 0.00) to (1.20, -0.50), travelled 3.00 m, regions [hall], outcome committed"};
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    const NavigationChoice choice = ask(navigation(g, question), seed);
+    CHECK(choice.target == NavigationChoice::Target::object);
+    CHECK(choice.id == 12);
+  }
+  // rejected there instead: 12 no longer qualifies and the other chair does
+  g.events = {"Event 1: Object 12, from (0.00, 0.00) to (9.00, -3.00), travelled 9.50 m, regions [bedroom], outcome rejected"};
+  CHECK(ask(navigation(g, question)).id == 13);
+}

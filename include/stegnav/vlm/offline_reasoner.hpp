@@ -52,7 +52,7 @@ struct OfflineNavigationWeights {
   double look_alike_factor = 0.5;    // relevance factor of a look-alike object
   double object_cost_per_m = 0.03;   // object score lost per metre of path cost
   double anchor_bonus = 0.3;         // bonus of the live node of a compatible historical anchor
-  double revisit_penalty = 0.6;      // penalty of an object, for each recent event that already went to it
+  double revisit_penalty = 0.6;      // penalty of an object, for each recent event that ended there unverified
   double image_threshold = 0.9;      // similarity of an earlier view to the reference image for "Image <k>"
   double gain_half_m2 = 5.0;         // frontier gain term gain / (gain + gain_half_m2), in square metres
   double frontier_cost_per_m = 0.05;  // frontier score lost per metre of path cost
