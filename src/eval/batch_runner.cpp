@@ -119,6 +119,22 @@ void warn_recorded_failures(const dataset::GoatEpisode& e, const std::vector<Sub
   }
 }
 
+// The wall time and timed subtasks of the summary.json already in
+// `run_dir`, into `summary`; nothing when there is none or it cannot be
+// read (the summary is rewritten from the lines either way).
+void keep_previous_clock(const std::string& run_dir, RunSummary* summary) {
+  const std::string path = run_dir + "/" + kSummaryFile;
+  if (!std::filesystem::is_regular_file(path)) return;
+  try {
+    const nlohmann::json previous = read_json_file(path);
+    const nlohmann::json& timing = previous.at("timing");
+    summary->wall_seconds = previous.at("wall_seconds").get<double>();
+    summary->timed_subtasks = timing.value("timed_subtasks", summary->metrics.subtask_mean.count);
+  } catch (const std::exception&) {
+    // a summary cut short or from another version: this process's clock stands
+  }
+}
+
 }  // namespace
 
 RunSummary run_evaluation(const EvalOptions& options) {
@@ -313,6 +329,9 @@ RunSummary run_evaluation(const EvalOptions& options) {
   RunSummary summary = summarise_run(store.subtasks(), store.episodes(), protocol, config.profile, wall);
   // the clock ran for this process only: its rate is over what it ran
   summary.timed_subtasks -= std::min(summary.timed_subtasks, resumed_subtasks);
+  // a resume that found nothing left to run keeps the clock of the process
+  // that finished the run (stegnav sweep --resume over finished configs)
+  if (options.resume && todo.empty()) keep_previous_clock(options.out_dir, &summary);
   write_run_summary(options.out_dir, summary);
   return summary;
 }

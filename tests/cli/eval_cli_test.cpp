@@ -85,6 +85,10 @@ TEST_CASE("eval cli: a STEGNav run writes the result files the issue lists", "[c
   REQUIRE(again.exit_code == 0);
   CHECK(read_jsonl(out + "/subtasks.jsonl").size() == subtasks.size());
   CHECK(comparable_summary(out) == summary_without_clock(summary));
+  // and keeps the clock of the run that finished it
+  const nlohmann::json resumed = nlohmann::json::parse(read_text(out + "/summary.json"));
+  CHECK(resumed.at("wall_seconds") == summary.at("wall_seconds"));
+  CHECK(resumed.at("timing") == summary.at("timing"));
 
   // a second run into the same folder without --resume is refused
   const CommandResult refused = stegnav_in_source(eval_command(out, "--max-episodes 1"));

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <set>
@@ -171,6 +172,11 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   for (const nlohmann::json& line : read_jsonl(out + "/episodes.jsonl")) {
     subtasks_before_last += line.at("subtasks").get<long>();
   }
+  // a summary is there only when a run before the last one finished (its
+  // kill came too late); the last then has nothing to run and keeps its clock
+  const bool finished_before_last = std::filesystem::exists(out + "/summary.json");
+  const nlohmann::json timing_before_last =
+      finished_before_last ? nlohmann::json::parse(read_text(out + "/summary.json")).at("timing") : nlohmann::json();
   const auto started = std::chrono::steady_clock::now();
   const CommandResult last = stegnav_in_source("eval --config configs/default.json --scenes " +
                                                shell_quote(dir.path("scenes")) + " --episodes " +
@@ -203,7 +209,11 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   const nlohmann::json resumed_timing = nlohmann::json::parse(read_text(out + "/summary.json")).at("timing");
   const nlohmann::json whole_timing = nlohmann::json::parse(read_text(whole + "/summary.json")).at("timing");
   CHECK(whole_timing.at("timed_subtasks").get<long>() == total_subtasks);
-  CHECK(resumed_timing.at("timed_subtasks").get<long>() == total_subtasks - subtasks_before_last);
+  if (finished_before_last) {
+    CHECK(resumed_timing == timing_before_last);
+  } else {
+    CHECK(resumed_timing.at("timed_subtasks").get<long>() == total_subtasks - subtasks_before_last);
+  }
   // the manifest lists the resumes (not those killed before they rewrote it)
   const nlohmann::json manifest = nlohmann::json::parse(read_text(out + "/manifest.json"));
   CHECK(manifest.at("resumes").size() >= 1);
