@@ -85,18 +85,18 @@ std::vector<std::vector<CellIndex>> split_by_angle(const OccupancyGrid2D& grid, 
   return out;
 }
 
-// A local window over the cells' bounding box, grown by `margin` cells on
-// each side, with the offsets of a disc of `dilation_m` (cell-centre
-// distance) to stamp into it.
+// A local window over the cells' bounding box, grown by the dilation and
+// one cell more on each side (so the cells' own 4-neighbours are inside it
+// even with no dilation), with the offsets of a disc of `dilation_m`
+// (cell-centre distance) to stamp into it.
 struct DilationWindow {
   int col_lo = 0, row_lo = 0, w = 0, h = 0;
   std::vector<std::pair<int, int>> disc;
 
-  DilationWindow(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells, double dilation_m,
-                 int extra_margin) {
+  DilationWindow(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells, double dilation_m) {
     const double r = grid.resolution_m();
     const int reach = static_cast<int>(std::floor(dilation_m / r + 1e-4));  // r is a float: 0.1f
-    const int margin = reach + extra_margin;
+    const int margin = reach + 1;
     int col_hi = cells.front().col, row_hi = cells.front().row;
     col_lo = col_hi;
     row_lo = row_hi;
@@ -127,41 +127,32 @@ bool unexplored_or_outside(const OccupancyGrid2D& grid, CellIndex c) {
   return !grid.contains(c) || grid.at(c) == Cell::unexplored;
 }
 
-// Unexplored area (in square metres) within `dilation_m` of the cells (cell
-// centre distances); cells outside the grid count as unexplored.
-double gain_m2(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells, double dilation_m) {
-  const DilationWindow window(grid, cells, dilation_m, 0);
-  std::vector<std::uint8_t> in(window.size(), 0);
-  size_t unexplored = 0;
-  for (const CellIndex& c : cells) {
-    for (const auto& [dx, dz] : window.disc) {
-      const CellIndex d{c.col + dx, c.row + dz};
-      if (in[window.local(d)]) continue;
-      in[window.local(d)] = 1;
-      if (unexplored_or_outside(grid, d)) ++unexplored;
-    }
-  }
-  const double r = grid.resolution_m();
-  return unexplored * r * r;
-}
+// What lies unexplored around a region, from one stamping of the dilation
+// (cells outside the grid count as unexplored):
+//  - within: the unexplored cells within `dilation_m` (cell-centre
+//    distance) of any of its cells; times r^2, the region's gain;
+//  - opening: those of them its cells reach through unexplored cells
+//    (4-connected), so unexplored space behind a wall beside the region does
+//    not count. This is what 3D-Mem's frontier size counts (the unexplored
+//    cells of the frontier area), and what min_cells is compared with: a
+//    doorway onto an unseen room passes, a speck left unseen between two
+//    rays does not.
+struct UnexploredAround {
+  int within = 0;
+  int opening = 0;
+};
 
-// The unexplored area a region opens onto, in cells: the unexplored cells
-// (outside the grid included) within `dilation_m` of the region that its
-// cells reach through unexplored cells (4-connected), so unexplored space
-// behind a wall beside the region does not count. This is what 3D-Mem's
-// frontier size counts (the unexplored cells of the frontier area), and what
-// min_cells is compared with: a doorway onto an unseen room passes, a speck
-// left unseen between two rays does not.
-int opening_cells(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells, double dilation_m) {
-  // one cell more than the dilation, so the region's own 4-neighbours are
-  // inside the window even with no dilation
-  const DilationWindow window(grid, cells, dilation_m, 1);
+UnexploredAround unexplored_around(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cells,
+                                   double dilation_m) {
+  const DilationWindow window(grid, cells, dilation_m);
+  UnexploredAround out;
   // 1: unexplored and within the dilation; 2: reached
   std::vector<std::uint8_t> state(window.size(), 0);
   for (const CellIndex& c : cells) {
     for (const auto& [dx, dz] : window.disc) {
       const CellIndex d{c.col + dx, c.row + dz};
-      if (unexplored_or_outside(grid, d)) state[window.local(d)] = 1;
+      std::uint8_t& s = state[window.local(d)];
+      if (s == 0 && unexplored_or_outside(grid, d)) s = 1, ++out.within;
     }
   }
   std::vector<CellIndex> stack;
@@ -172,14 +163,13 @@ int opening_cells(const OccupancyGrid2D& grid, const std::vector<CellIndex>& cel
     }
   };
   for (const CellIndex& c : cells) reach_from(c);
-  int count = 0;
   while (!stack.empty()) {
     const CellIndex c = stack.back();
     stack.pop_back();
-    ++count;
+    ++out.opening;
     reach_from(c);
   }
-  return count;
+  return out;
 }
 
 // Ids from the previous call's regions: closest centre pairs first.
@@ -277,18 +267,20 @@ std::vector<Frontier> extract_frontiers(const GridPlanner& planner, const Fronti
   const Vec2f agent = planner.agent_xz_m();
 
   // clusters, cut by angle, filtered by size
-  std::vector<std::vector<CellIndex>> regions;
+  std::vector<std::pair<std::vector<CellIndex>, UnexploredAround>> regions;
   for (std::vector<CellIndex>& cluster : components(grid, label, 1)) {
     for (std::vector<CellIndex>& part : split_by_angle(grid, std::move(cluster), agent, config.max_span_deg)) {
-      if (opening_cells(grid, part, config.gain_dilation_m) >= config.min_cells) regions.push_back(std::move(part));
+      const UnexploredAround around = unexplored_around(grid, part, config.gain_dilation_m);
+      if (around.opening >= config.min_cells) regions.emplace_back(std::move(part), around);
     }
   }
-  std::sort(regions.begin(), regions.end(), [&](const std::vector<CellIndex>& a, const std::vector<CellIndex>& b) {
-    return grid.index(a.front()) < grid.index(b.front());
+  std::sort(regions.begin(), regions.end(), [&](const auto& a, const auto& b) {
+    return grid.index(a.first.front()) < grid.index(b.first.front());
   });
 
+  const double r = grid.resolution_m();
   std::vector<Frontier> out;
-  for (std::vector<CellIndex>& cells : regions) {
+  for (auto& [cells, around] : regions) {
     Frontier f;
     // centre: the region cell nearest to the centroid
     Vec2f centroid = Vec2f::Zero();
@@ -300,7 +292,7 @@ std::vector<Frontier> extract_frontiers(const GridPlanner& planner, const Fronti
     f.center_xz_m = grid.center_xz(f.center_cell);
     f.size_cells = static_cast<int>(cells.size());
     f.span_deg = angular_extent(grid, cells, agent).first;
-    f.gain_m2 = gain_m2(grid, cells, config.gain_dilation_m);
+    f.gain_m2 = around.within * r * r;
     // reachability through the nearest reachable cell to the centre
     f.approach_cell = planner.nearest_reachable_cell(f.center_xz_m, config.approach_radius_m);
     f.reachable = f.approach_cell.has_value();
