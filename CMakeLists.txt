@@ -27,12 +27,15 @@ find_package(octomap 1.9 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
-# One library per pipeline stage; its links say which stages it may use.
+# One library per pipeline stage; its links say which stages it may use, and
+# cmake/Layering.cmake checks them (and every #include) once all are defined.
+# A stage's private headers sit beside its sources in src/<stage>/: no other
+# stage can include them.
 function(stegnav_stage_library stage)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/*.cpp)
   add_library(stegnav_${stage} STATIC ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/src/stage_anchor.cpp)
   target_include_directories(stegnav_${stage} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage})
 endfunction()
 
 # The version string recorded in results: project version plus git revision.
@@ -50,6 +53,9 @@ target_link_libraries(stegnav_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_
 # only version.cpp sees the revision, so a new commit recompiles one file
 set_source_files_properties(src/core/version.cpp PROPERTIES COMPILE_DEFINITIONS
   "STEGNAV_VERSION=\"${PROJECT_VERSION}\";STEGNAV_GIT_REVISION=\"${STEGNAV_GIT_REVISION}\"")
+# the data root's last fallback: the source tree (core/data_paths.hpp)
+set_source_files_properties(src/core/data_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "STEGNAV_SOURCE_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 
 # sim reads HM3D-format scenes; scene writes them and checks what it writes
 # with the simulator (navigable grid, rendering), so scene links sim.
@@ -86,17 +92,33 @@ stegnav_stage_library(agent)
 target_link_libraries(stegnav_agent PUBLIC stegnav_mapping stegnav_vlm stegnav_perception stegnav_core
                                     PRIVATE OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
 
-# the evaluation: runs agents in the simulator, scores, analyses, tabulates
+# what only reads run folders: result files, merge, tables, charts, the report;
+# links only core and dataset (the maps' ground truth comes through dataset)
+stegnav_stage_library(results)
+target_link_libraries(stegnav_results PUBLIC stegnav_dataset stegnav_core
+                                      PRIVATE OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+
+# the evaluation: runs agents in the simulator, embodiment, oracle, error analysis
 stegnav_stage_library(eval)
-target_link_libraries(stegnav_eval PUBLIC stegnav_agent stegnav_dataset stegnav_scene stegnav_sim
+target_link_libraries(stegnav_eval PUBLIC stegnav_results stegnav_agent stegnav_dataset stegnav_scene stegnav_sim
                                           stegnav_mapping stegnav_vlm stegnav_perception stegnav_core
                                    PRIVATE OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(stegnav ${cli_sources})
-target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(stegnav PRIVATE stegnav_eval stegnav_agent stegnav_mapping stegnav_vlm stegnav_perception stegnav_dataset stegnav_scene stegnav_sim stegnav_core
+target_include_directories(stegnav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+target_link_libraries(stegnav PRIVATE stegnav_eval stegnav_results stegnav_agent stegnav_mapping stegnav_vlm
+                                      stegnav_perception stegnav_dataset stegnav_scene stegnav_sim stegnav_core
                               OpenCV::imgproc OpenCV::core)
+
+# the layering, enforced: forbidden links stop the configure (FATAL_ERROR)
+include(cmake/Layering.cmake)
+stegnav_check_layering(${CMAKE_CURRENT_SOURCE_DIR})
+
+# cmake --install: the binary, and the data root beside it (core/data_paths.hpp)
+include(GNUInstallDirs)
+install(TARGETS stegnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs templates DESTINATION ${CMAKE_INSTALL_DATADIR}/stegnav)
 
 if(STEGNAV_BUILD_TESTS)
   enable_testing()
@@ -112,17 +134,33 @@ if(STEGNAV_BUILD_TESTS)
     STEGNAV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     STEGNAV_BINARY="$<TARGET_FILE:stegnav>")
 
-  # One test executable per stage; every TEST_CASE becomes one ctest test.
+  # One test executable per stage. Labels: unit (a stage's own tests), cli
+  # (tests/cli: the binary end to end), system (tests/system: scripts,
+  # browser, Slurm). By default every TEST_CASE is one ctest test; with
+  # STEGNAV_TESTS_PER_EXECUTABLE=ON (the sanitizer build) each executable is
+  # one ctest test running all its cases in one process, since an
+  # instrumented process is slow to start.
+  option(STEGNAV_TESTS_PER_EXECUTABLE "One ctest test per stage executable instead of one per case" OFF)
   function(stegnav_stage_tests stage)
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${stage}/*_test.cpp)
     if(NOT sources)
       return()
     endif()
+    set(label unit)
+    if(stage STREQUAL "cli")
+      set(label cli)
+    endif()
     add_executable(test_${stage} ${sources})
     target_link_libraries(test_${stage} PRIVATE stegnav_test_main stegnav_test_support ${ARGN})
-    catch_discover_tests(test_${stage} TEST_PREFIX "${stage}: "
-                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                         PROPERTIES TIMEOUT 600)
+    if(STEGNAV_TESTS_PER_EXECUTABLE)
+      add_test(NAME "${stage}: every case" COMMAND test_${stage} --durations no
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties("${stage}: every case" PROPERTIES LABELS ${label} TIMEOUT 3600)
+    else()
+      catch_discover_tests(test_${stage} TEST_PREFIX "${stage}: "
+                           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                           PROPERTIES TIMEOUT 600 LABELS ${label})
+    endif()
   endfunction()
   stegnav_stage_tests(core stegnav_core)
   stegnav_stage_tests(scene stegnav_scene)
@@ -133,14 +171,16 @@ if(STEGNAV_BUILD_TESTS)
   stegnav_stage_tests(mapping stegnav_mapping)
   stegnav_stage_tests(agent stegnav_agent)
   stegnav_stage_tests(eval stegnav_eval)
+  stegnav_stage_tests(results stegnav_results)
   stegnav_stage_tests(cli stegnav_sim stegnav_vlm)
   # whole-system tests driven by scripts, one tests/system/<what>.cmake each
   file(GLOB stegnav_system_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/system/*.cmake)
   foreach(system_test ${stegnav_system_tests})
     include(${system_test})
   endforeach()
-  add_test(NAME "architecture: agent, mapping and vlm use no ground-truth stage"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering.sh)
+  # the layering check itself: scratch projects with a forbidden include and
+  # a forbidden link must fail to configure (tests/layering/)
+  include(tests/layering/layering_tests.cmake)
   if(TARGET test_cli)
     add_dependencies(test_cli stegnav)
   endif()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stegnav/core/config_fields.hpp"
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::agent {
@@ -58,53 +59,17 @@ void StegnavConfig::validate(const std::string& where) const {
   require(heading_tolerance_deg > 0, "heading_tolerance_deg", heading_tolerance_deg, "> 0");
   require(max_evidence_views >= 0, "max_evidence_views", max_evidence_views, ">= 0");
   require(max_relation_images >= 0, "max_relation_images", max_relation_images, ">= 0");
+  // the nested sections, named as their own readers name them
+  const std::string dot = where.find(": ") == std::string::npos ? ": " : ".";
+  occupancy.validate(cat(where, dot, "occupancy"));
+  planner.validate(cat(where, dot, "planner"));
+  frontiers.validate(cat(where, dot, "frontiers"));
+  scene_graph.validate(cat(where, dot, "scene_graph"));
 }
 
 StegnavConfig read_stegnav_config(JsonFields f) {
   StegnavConfig c;
-  f.read("prompts_dir", &c.prompts_dir);
-  if (f.has("ablation")) {
-    std::string name;
-    f.read("ablation", &name);
-    try {
-      c.ablation = parse_ablation(name);
-    } catch (const Error& e) {
-      throw Error(cat(f.where("ablation"), ": ", e.what()));
-    }
-  }
-  f.read("views_per_step", &c.views_per_step);
-  f.read("view_spacing_deg", &c.view_spacing_deg);
-  f.read("min_budget", &c.min_budget);
-  f.read("budget_sqrt_factor", &c.budget_sqrt_factor);
-  f.read("min_node_observations", &c.min_node_observations);
-  f.read("prefilter_max_nodes", &c.prefilter_max_nodes);
-  f.read("grounding_max_candidates", &c.grounding_max_candidates);
-  f.read("query_edges", &c.query_edges);
-  f.read("rerank_min_gain", &c.rerank_min_gain);
-  f.read("max_frontier_anchors", &c.max_frontier_anchors);
-  f.read("anchor_radius_m", &c.anchor_radius_m);
-  f.read("visited_radius_m", &c.visited_radius_m);
-  f.read("short_term_window", &c.short_term_window);
-  f.read("long_term_window", &c.long_term_window);
-  f.read("verify_distance_m", &c.verify_distance_m);
-  f.read("accept_similarity", &c.accept_similarity);
-  f.read("reject_similarity", &c.reject_similarity);
-  f.read("association_radius_m", &c.association_radius_m);
-  f.read("object_horizon_m", &c.object_horizon_m);
-  f.read("frontier_horizon_m", &c.frontier_horizon_m);
-  f.read("object_commit_segments", &c.object_commit_segments);
-  f.read("arrive_distance_m", &c.arrive_distance_m);
-  f.read("goal_projection_max_m", &c.goal_projection_max_m);
-  f.read("verify_last_steps", &c.verify_last_steps);
-  f.read("verify_max_images", &c.verify_max_images);
-  f.read("heading_tolerance_deg", &c.heading_tolerance_deg);
-  f.read("max_evidence_views", &c.max_evidence_views);
-  f.read("max_relation_images", &c.max_relation_images);
-  if (f.has("occupancy")) c.occupancy = mapping::read_occupancy_map_config(f.object("occupancy"));
-  if (f.has("planner")) c.planner = mapping::read_grid_planner_config(f.object("planner"));
-  if (f.has("frontiers")) c.frontiers = mapping::read_frontier_config(f.object("frontiers"));
-  if (f.has("scene_graph")) c.scene_graph = mapping::read_scene_graph_config(f.object("scene_graph"));
-  f.finish();
+  read_config_fields(&f, &c);
   c.validate(f.section());
   return c;
 }

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "stegnav/core/error.hpp"
-#include "stegnav/vlm/sha256.hpp"
+#include "stegnav/core/sha256.hpp"
 
 namespace stegnav::agent {
 namespace {
@@ -89,7 +89,7 @@ PromptTemplate PromptTemplate::load(const std::string& path, vlm::PromptKind kin
   t.path_ = path;
   t.kind_ = kind;
   const std::string bytes = read_file(path);
-  t.hash_ = vlm::sha256_hex(bytes);
+  t.hash_ = sha256_hex(bytes);
   std::istringstream in(bytes);
   std::string line;
   std::vector<std::string>* section = nullptr;

@@ -1,4 +1,4 @@
-#include "cli/args.hpp"
+#include "args.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -86,11 +86,28 @@ int Args::integer(const std::string& name, int fallback) {
   return static_cast<int>(parsed);
 }
 
+std::uint64_t Args::seed(const std::string& name) { return parse_seed(required(name), cat(command_, ": ", name)); }
+
+std::uint64_t Args::seed(const std::string& name, std::uint64_t fallback) {
+  const auto text = value(name);
+  return text ? parse_seed(*text, cat(command_, ": ", name)) : fallback;
+}
+
 Vec3f Args::vec3(const std::string& name) { return parse_vec3(required(name), cat(command_, ": ", name)); }
 
 void Args::finish() const {
   for (const Item& item : items_) {
     if (!item.used) throw Error(cat(command_, ": unknown argument '", item.text, "' (see --help)"));
+  }
+}
+
+std::uint64_t parse_seed(const std::string& text, const std::string& what) {
+  const auto fail = [&] { return Error(cat(what, " = '", text, "': must be a non-negative integer")); };
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos) throw fail();
+  try {
+    return std::stoull(text);
+  } catch (const std::out_of_range&) {
+    throw fail();
   }
 }
 

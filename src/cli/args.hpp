@@ -2,6 +2,7 @@
 // A small command-line parser for the subcommands: options are "--name value"
 // or "--name=value" and boolean "--flag"; anything left over is an error.
 #include <map>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ class Args {
 
   double number(const std::string& name, double fallback);
   int integer(const std::string& name, int fallback);
+  // A seed: a non-negative integer below 2^64, in decimal digits; throws
+  // "<command>: --seed = 'x': must be a non-negative integer" otherwise.
+  std::uint64_t seed(const std::string& name);
+  std::uint64_t seed(const std::string& name, std::uint64_t fallback);
   // "x,y,z" in metres.
   Vec3f vec3(const std::string& name);
 
@@ -43,6 +48,9 @@ class Args {
 };
 
 double parse_number(const std::string& text, const std::string& what);
+// A non-negative integer below 2^64 in decimal digits; throws
+// "<what> = 'x': must be a non-negative integer" otherwise.
+std::uint64_t parse_seed(const std::string& text, const std::string& what);
 Vec3f parse_vec3(const std::string& text, const std::string& what);
 
 }  // namespace stegnav::cli

@@ -4,8 +4,8 @@
 #include <ctime>
 #include <thread>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/sim/renderer.hpp"
 #include "stegnav/sim/scene_loader.hpp"

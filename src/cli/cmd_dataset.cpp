@@ -1,8 +1,8 @@
 // stegnav dataset stats: what an episode split (or one file) holds.
 #include <cstdio>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/dataset_stats.hpp"
 

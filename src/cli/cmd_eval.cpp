@@ -3,14 +3,14 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/agent/agent_config.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/eval/batch_runner.hpp"
-#include "stegnav/eval/run_summary.hpp"
-#include "stegnav/eval/sweep_layout.hpp"
+#include "stegnav/results/run_summary.hpp"
+#include "stegnav/results/sweep_layout.hpp"
 #include "stegnav/vlm/vlm_config.hpp"
 
 namespace stegnav::cli {
@@ -89,7 +89,7 @@ eval::EvalOptions read_common(Args* args, std::vector<std::string> command_line)
   options.config.threads = args->integer("--threads", options.config.threads);
   if (options.config.threads < 1) throw Error("--threads must be >= 1");
   if (const auto seed = args->value("--seed")) {
-    options.config.seed = static_cast<std::uint64_t>(parse_number(*seed, "--seed"));
+    options.config.seed = parse_seed(*seed, "--seed");
     options.config.vlm.offline.seed = options.config.seed;
   }
   options.resume = args->flag("--resume");
@@ -104,8 +104,8 @@ std::vector<std::string> argv_of(const char* command, const Arguments& arguments
   return argv;
 }
 
-void print_summary(const std::string& out_dir, const eval::RunSummary& summary) {
-  const nlohmann::json j = eval::to_json(summary);
+void print_summary(const std::string& out_dir, const results::RunSummary& summary) {
+  const nlohmann::json j = results::to_json(summary);
   const int crashed = j.value("crashed_subtasks", 0);
   const std::string crashes = crashed > 0 ? cat(", ", crashed, " crashed (their errors are in subtasks.jsonl)") : "";
   std::printf("%s: %s subtasks, SR %.1f%%, SPL %.1f%% (profile %s, protocol %s)%s\n", out_dir.c_str(),
@@ -131,12 +131,12 @@ int run_eval(const Arguments& arguments) {
   }
   if (const auto ablation = args.value("--ablation")) options.config.stegnav.ablation = agent::parse_ablation(*ablation);
   if (const auto protocol = args.value("--protocol")) options.config.protocol = *protocol;
-  if (const auto shard = args.value("--shard")) options.shard = eval::parse_shard(*shard);
+  if (const auto shard = args.value("--shard")) options.shard = results::parse_shard(*shard);
   options.first_episode_per_scene = args.flag("--first-episode-per-scene");
   options.write_traces = !args.flag("--no-traces");
   options.trace_images = args.flag("--trace-images");
   args.finish();
-  const eval::RunSummary summary = eval::run_evaluation(options);
+  const results::RunSummary summary = eval::run_evaluation(options);
   print_summary(options.out_dir, summary);
   return 0;
 }
@@ -161,10 +161,10 @@ int run_sweep(const Arguments& arguments) {
     options.out_dir = common.out_dir + "/" + name;
     options.resume = common.resume && std::filesystem::exists(options.out_dir);
     std::fprintf(stderr, "sweep: %s\n", name);
-    const eval::RunSummary summary = eval::run_evaluation(options);
+    const results::RunSummary summary = eval::run_evaluation(options);
     print_summary(options.out_dir, summary);
   }
-  eval::write_sweep_json(common.out_dir, {{"scenes", common.scenes_dir}, {"episodes", common.episodes_dir},
+  results::write_sweep_json(common.out_dir, {{"scenes", common.scenes_dir}, {"episodes", common.episodes_dir},
                                           {"profile", common.config.profile}, {"vlm", common.config.vlm.backend}});
   std::printf("%s/sweep.json written\n", common.out_dir.c_str());
   return 0;

@@ -1,8 +1,8 @@
 // stegnav gen-episodes: GOAT-Bench or ObjectNav episodes for generated scenes.
 #include <cstdio>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/split_generator.hpp"
 
@@ -28,13 +28,6 @@ options:
   --seed S                 a non-negative integer; the same seed gives the same split
 )";
 
-std::uint64_t parse_seed(const std::string& text) {
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 19) {
-    throw Error(cat("stegnav gen-episodes: --seed = '", text, "': must be a non-negative integer"));
-  }
-  return std::stoull(text);
-}
-
 }  // namespace
 
 int run_gen_episodes(const Arguments& arguments) {
@@ -48,7 +41,7 @@ int run_gen_episodes(const Arguments& arguments) {
   dataset::SplitGeneratorConfig config;
   config.kind = dataset::parse_episode_kind(args.required("--kind"));
   config.episodes_per_scene = args.integer("--episodes-per-scene", 0);
-  config.seed = parse_seed(args.required("--seed"));
+  config.seed = args.seed("--seed");
   args.finish();
 
   const dataset::SplitGenerationReport report = dataset::generate_split(

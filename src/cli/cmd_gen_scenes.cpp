@@ -6,8 +6,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/core/version.hpp"
 #include "stegnav/scene/hm3d_writer.hpp"
@@ -41,21 +41,6 @@ options:
   --split NAME         folder under scenes/ (default: val)
   --max-attempts K     layouts tried per house before giving up (default 20)
 )";
-
-std::uint64_t parse_seed(const std::string& text) {
-  size_t used = 0;
-  unsigned long long value = 0;
-  try {
-    if (text.empty() || text[0] == '-') throw std::invalid_argument("negative");
-    value = std::stoull(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty()) {
-    throw Error(cat("stegnav gen-scenes: --seed = '", text, "': must be a non-negative integer"));
-  }
-  return value;
-}
 
 std::string format_seconds(double s) {
   if (s < 90) return cat(static_cast<int>(s + 0.5), " s");
@@ -96,7 +81,7 @@ int run_gen_scenes(const Arguments& arguments) {
   }
   const std::string out_dir = args.required("--out");
   const int count = args.integer("--count", 0);
-  const std::uint64_t first_seed = parse_seed(args.required("--seed"));
+  const std::uint64_t first_seed = args.seed("--seed");
   scene::GeneratorConfig config;
   config.catalog = scene::parse_catalog_source(args.value("--catalog").value_or("primitives"));
   config.assets_dir = args.value("--assets").value_or(config.assets_dir);

@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
-#include "cli/nav_options.hpp"
+#include "args.hpp"
+#include "commands.hpp"
+#include "nav_options.hpp"
 #include "stegnav/sim/geodesic.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 

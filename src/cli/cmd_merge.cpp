@@ -1,11 +1,11 @@
 // stegnav merge: shard run folders into one run folder.
 #include <cstdio>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/core/error.hpp"
-#include "stegnav/eval/manifest.hpp"
-#include "stegnav/eval/merge.hpp"
+#include "stegnav/results/manifest.hpp"
+#include "stegnav/results/merge.hpp"
 
 namespace stegnav::cli {
 namespace {
@@ -37,9 +37,9 @@ int run_merge(const Arguments& arguments) {
   const std::vector<std::string> runs = args.positionals();
   args.finish();
   if (runs.empty()) throw Error("stegnav merge: expected shard run folders (see stegnav merge --help)");
-  const eval::MergeReport report = eval::merge_runs(runs, out);
+  const results::MergeReport report = results::merge_runs(runs, out);
   std::string missing;
-  for (int shard : report.missing_shards) missing += (missing.empty() ? "" : ", ") + eval::to_string(eval::ShardSpec{shard, static_cast<int>(report.shard_count)});
+  for (int shard : report.missing_shards) missing += (missing.empty() ? "" : ", ") + results::to_string(results::ShardSpec{shard, static_cast<int>(report.shard_count)});
   std::printf("merged %zu shard(s) of %zu into %s: %zu episodes, %zu subtasks%s%s\n", report.shards,
               report.shard_count, out.c_str(), report.episodes, report.subtasks,
               missing.empty() ? "" : "; missing shards: ", missing.c_str());

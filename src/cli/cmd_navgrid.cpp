@@ -7,9 +7,9 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
-#include "cli/nav_options.hpp"
+#include "args.hpp"
+#include "commands.hpp"
+#include "nav_options.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/sim/nav_grid.hpp"
 #include "stegnav/sim/scene_loader.hpp"

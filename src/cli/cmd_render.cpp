@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <map>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/core/version.hpp"

@@ -2,10 +2,10 @@
 #include <chrono>
 #include <cstdio>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/core/error.hpp"
-#include "stegnav/eval/report_site.hpp"
+#include "stegnav/results/report_site.hpp"
 
 namespace stegnav::cli {
 namespace {
@@ -46,14 +46,14 @@ int run_report(const Arguments& arguments) {
     std::printf("%s", kHelp);
     return 0;
   }
-  eval::ReportOptions options;
+  results::ReportOptions options;
   options.trajectory_maps = !args.flag("--no-maps");
   const std::string out = args.required("--out");
   const std::vector<std::string> runs = args.positionals();
   args.finish();
   if (runs.empty()) throw Error("expected run folders (see stegnav report --help)");
   const auto started = std::chrono::steady_clock::now();
-  const eval::ReportOutput output = eval::write_report(runs, out, options);
+  const results::ReportOutput output = results::write_report(runs, out, options);
   for (const std::string& warning : output.warnings) std::fprintf(stderr, "report: warning: %s\n", warning.c_str());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::fprintf(stderr, "report: %zu runs, %zu subtask pages, %zu pictures in %.1f s\n", output.runs, output.pages,

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
-#include "cli/scene_sheet.hpp"
+#include "args.hpp"
+#include "commands.hpp"
+#include "scene_sheet.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/sim/renderer.hpp"
 #include "stegnav/sim/scene_loader.hpp"

@@ -1,11 +1,11 @@
 // stegnav tables: the paper's tables and figures from run folders.
 #include <cstdio>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
+#include "args.hpp"
+#include "commands.hpp"
 #include "stegnav/core/error.hpp"
-#include "stegnav/eval/tables.hpp"
-#include "stegnav/eval/trajectory_map.hpp"
+#include "stegnav/results/tables.hpp"
+#include "stegnav/results/trajectory_map.hpp"
 
 namespace stegnav::cli {
 namespace {
@@ -47,19 +47,19 @@ int run_tables(const Arguments& arguments) {
   }
   const std::string sweep = args.value("--sweep").value_or("");
   const std::string out = args.required("--out");
-  const int trajectories = args.integer("--trajectories", static_cast<int>(eval::kDefaultTrajectoryMaps));
+  const int trajectories = args.integer("--trajectories", static_cast<int>(results::kDefaultTrajectoryMaps));
   if (trajectories < 0) throw Error(cat("stegnav tables: --trajectories = ", trajectories, ": must be >= 0"));
   const std::vector<std::string> runs = args.positionals();
   args.finish();
   if (runs.empty() && sweep.empty()) {
     throw Error("stegnav tables: expected run folders and/or --sweep SWEEP_DIR (see stegnav tables --help)");
   }
-  const eval::TablesOutput output = eval::write_tables(runs, sweep, out);
+  const results::TablesOutput output = results::write_tables(runs, sweep, out);
   std::printf("%s", output.markdown.c_str());
   std::fprintf(stderr, "tables: wrote %zu files to %s\n", output.files.size(), out.c_str());
   // the maps need traces and scenes, not only result files: a run without them only warns
-  const eval::TrajectoryMapsOutput maps =
-      eval::write_trajectory_maps(runs, out, static_cast<size_t>(trajectories));
+  const results::TrajectoryMapsOutput maps =
+      results::write_trajectory_maps(runs, out, static_cast<size_t>(trajectories));
   for (const std::string& warning : maps.warnings) std::fprintf(stderr, "tables: warning: %s\n", warning.c_str());
   if (!maps.files.empty()) {
     std::fprintf(stderr, "tables: wrote %zu trajectory maps to %s/trajectories\n", maps.files.size(), out.c_str());

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands.hpp"
+#include "commands.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/version.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // The nav-grid options shared by `stegnav geodesic` and `stegnav navgrid`.
-#include "cli/args.hpp"
+#include "args.hpp"
 #include "stegnav/sim/nav_grid.hpp"
 
 namespace stegnav::cli {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cli/scene_sheet.hpp"
+#include "scene_sheet.hpp"
 
 namespace stegnav::cli {
 namespace {

@@ -27,11 +27,4 @@ std::string_view to_string(Action action) {
   return "unknown";
 }
 
-Action parse_action(std::string_view name) {
-  for (const auto& [value, known] : kNames) {
-    if (known == name) return value;
-  }
-  throw Error(cat("unknown action '", name, "'"));
-}
-
 }  // namespace stegnav

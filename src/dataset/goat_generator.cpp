@@ -4,8 +4,8 @@
 #include <cmath>
 #include <set>
 
-#include "dataset/goat_planner.hpp"
-#include "dataset/goat_targets.hpp"
+#include "goat_planner.hpp"
+#include "goat_targets.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"
 #include "stegnav/sim/geodesic.hpp"

@@ -1,4 +1,4 @@
-#include "dataset/goat_planner.hpp"
+#include "goat_planner.hpp"
 
 #include <algorithm>
 #include <set>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dataset/goat_targets.hpp"
+#include "goat_targets.hpp"
 #include "stegnav/dataset/goat_generator.hpp"
 
 namespace stegnav::dataset {

@@ -1,7 +1,7 @@
 // Reading GOAT-Bench episode files: strict on what is used, tolerant of the rest.
 #include "stegnav/dataset/goat_io.hpp"
 
-#include "dataset/json_node.hpp"
+#include "json_node.hpp"
 #include "stegnav/dataset/text_file.hpp"
 
 namespace stegnav::dataset {

@@ -1,4 +1,4 @@
-#include "dataset/goat_targets.hpp"
+#include "goat_targets.hpp"
 
 #include <chrono>
 

@@ -1,5 +1,5 @@
 // Writing GOAT-Bench episode files in the real files' layout.
-#include "dataset/json_node.hpp"
+#include "json_node.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/text_file.hpp"
 

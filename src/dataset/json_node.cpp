@@ -1,4 +1,4 @@
-#include "dataset/json_node.hpp"
+#include "json_node.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,5 +1,5 @@
 // ObjectNav (HM3D) episode files, read strictly and written as habitat-lab's.
-#include "dataset/json_node.hpp"
+#include "json_node.hpp"
 #include "stegnav/dataset/objectnav_episode.hpp"
 #include "stegnav/dataset/text_file.hpp"
 

@@ -13,6 +13,7 @@
 #include "stegnav/agent/frontier_agent.hpp"
 #include "stegnav/agent/prompt_template.hpp"
 #include "stegnav/agent/stegnav_agent.hpp"
+#include "stegnav/core/data_paths.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/core/json_fields.hpp"
@@ -23,9 +24,9 @@
 #include "stegnav/eval/episode_runner.hpp"
 #include "stegnav/eval/oracle_agent.hpp"
 #include "stegnav/eval/progress.hpp"
-#include "stegnav/eval/result_store.hpp"
+#include "stegnav/results/result_store.hpp"
+#include "stegnav/core/sha256.hpp"
 #include "stegnav/vlm/backend_factory.hpp"
-#include "stegnav/vlm/sha256.hpp"
 
 namespace stegnav::eval {
 namespace {
@@ -59,13 +60,13 @@ std::string trace_name(const dataset::GoatEpisode& e) {
   return name + ".json";
 }
 
-EpisodeResult episode_line(const dataset::GoatEpisode& e, const std::vector<SubtaskResult>& subtasks,
+results::EpisodeResult episode_line(const dataset::GoatEpisode& e, const std::vector<results::SubtaskResult>& subtasks,
                            double seconds, const std::string& error) {
-  EpisodeResult r;
-  r.key = EpisodeKey{e.scene_id, e.episode_id.str()};
+  results::EpisodeResult r;
+  r.key = results::EpisodeKey{e.scene_id, e.episode_id.str()};
   r.subtasks = static_cast<int>(subtasks.size());
   double spl = 0.0;
-  for (const SubtaskResult& s : subtasks) r.successes += s.success, spl += s.spl;
+  for (const results::SubtaskResult& s : subtasks) r.successes += s.success, spl += s.spl;
   r.mean_spl = subtasks.empty() ? 0.0 : spl / subtasks.size();
   r.wall_seconds = seconds;
   r.crashed = !error.empty();
@@ -74,10 +75,10 @@ EpisodeResult episode_line(const dataset::GoatEpisode& e, const std::vector<Subt
 }
 
 // every subtask of a crashed episode, failed, with the error
-std::vector<SubtaskResult> crashed_subtasks(const dataset::GoatEpisode& e, const std::string& error) {
-  std::vector<SubtaskResult> results;
+std::vector<results::SubtaskResult> crashed_subtasks(const dataset::GoatEpisode& e, const std::string& error) {
+  std::vector<results::SubtaskResult> results;
   for (size_t t = 0; t < e.tasks.size(); ++t) {
-    SubtaskResult r;
+    results::SubtaskResult r;
     r.record.scene_id = e.scene_id;
     r.record.episode_id = e.episode_id;
     r.record.subtask_index = static_cast<int>(t);
@@ -86,7 +87,7 @@ std::vector<SubtaskResult> crashed_subtasks(const dataset::GoatEpisode& e, const
     r.record.stop_distance_m = std::numeric_limits<double>::infinity();
     r.category = e.tasks[t].object_category;
     r.crashed = true;
-    r.error_category = ErrorCategory::execution_or_stopping_failure;
+    r.error_category = results::ErrorCategory::execution_or_stopping_failure;
     r.failure_reason = error;
     results.push_back(r);
   }
@@ -105,14 +106,14 @@ void create_folder(const std::string& path, const char* what) {
 // One stderr line for each failure recorded against an episode (the run goes
 // on): the episode that threw, or each subtask that did in an episode that
 // carried on.
-void warn_recorded_failures(const dataset::GoatEpisode& e, const std::vector<SubtaskResult>& results,
+void warn_recorded_failures(const dataset::GoatEpisode& e, const std::vector<results::SubtaskResult>& results,
                             const std::string& error) {
   const std::string episode = cat("episode ", e.episode_id.str(), " of ", e.scene_id);
   if (!error.empty()) {
     log_warn(episode, " failed: ", error, " (recorded in episodes.jsonl and subtasks.jsonl; the run goes on)");
     return;
   }
-  for (const SubtaskResult& r : results) {
+  for (const results::SubtaskResult& r : results) {
     if (!r.crashed) continue;
     log_warn(episode, ", subtask ", r.record.subtask_index, " failed: ", r.failure_reason,
              " (recorded in subtasks.jsonl; the run goes on)");
@@ -122,8 +123,8 @@ void warn_recorded_failures(const dataset::GoatEpisode& e, const std::vector<Sub
 // The wall time and timed subtasks of the summary.json already in
 // `run_dir`, into `summary`; nothing when there is none or it cannot be
 // read (the summary is rewritten from the lines either way).
-void keep_previous_clock(const std::string& run_dir, RunSummary* summary) {
-  const std::string path = run_dir + "/" + kSummaryFile;
+void keep_previous_clock(const std::string& run_dir, results::RunSummary* summary) {
+  const std::string path = run_dir + "/" + results::kSummaryFile;
   if (!std::filesystem::is_regular_file(path)) return;
   try {
     const nlohmann::json previous = read_json_file(path);
@@ -137,15 +138,59 @@ void keep_previous_clock(const std::string& run_dir, RunSummary* summary) {
 
 }  // namespace
 
-RunSummary run_evaluation(const EvalOptions& options) {
+// The config with its data paths resolved under the data root
+// (core/data_paths.hpp): what the run loads; the manifest keeps the paths as
+// the profile gave them.
+EvalConfig with_resolved_paths(EvalConfig config) {
+  config.stegnav.prompts_dir = resolve_data_path(config.stegnav.prompts_dir);
+  config.stegnav.room_priors_path = resolve_data_path(config.stegnav.room_priors_path);
+  config.vlm.offline.priors_path = resolve_data_path(config.vlm.offline.priors_path);
+  config.vlm.offline.room_priors_path = resolve_data_path(config.vlm.offline.room_priors_path);
+  return config;
+}
+
+// Every data file the run reads, by role, with its SHA-256: prompts, priors,
+// episode files and scene files (mesh, semantic mesh, semantic.txt).
+std::map<std::string, results::DataFile> data_files(const EvalConfig& config, const agent::PromptSet& prompts,
+                                           const std::vector<std::string>& episode_files,
+                                           const std::string& episodes_dir, const std::vector<std::string>& meshes,
+                                           const std::string& scenes_dir) {
+  std::map<std::string, results::DataFile> files;
+  const auto add = [&](const std::string& role, const std::string& path) {
+    files[role] = results::DataFile{path, file_sha256_hex(path)};
+  };
+  for (const auto& [name, hash] : prompts.hashes()) {
+    files["prompt " + name] = results::DataFile{(fs::path(config.stegnav.prompts_dir) / name).string(), hash};
+  }
+  add("priors agent room_categories", config.stegnav.room_priors_path);
+  if (config.agent == "stegnav" && config.vlm.backend == "offline") {
+    add("priors offline reasoner", config.vlm.offline.priors_path);
+    add("priors offline room_categories", config.vlm.offline.room_priors_path);
+  }
+  const auto relative = [](const std::string& path, const std::string& base) {
+    return fs::path(path).lexically_relative(base).generic_string();
+  };
+  for (const std::string& path : episode_files) add("episodes " + relative(path, episodes_dir), path);
+  for (const std::string& mesh : meshes) {
+    const std::string stem = mesh.substr(0, mesh.size() - fs::path(mesh).extension().string().size());
+    add("scene " + relative(mesh, scenes_dir), mesh);
+    for (const char* sibling : {".semantic.glb", ".semantic.txt"}) {
+      if (fs::is_regular_file(stem + sibling)) add("scene " + relative(stem + sibling, scenes_dir), stem + sibling);
+    }
+  }
+  return files;
+}
+
+results::RunSummary run_evaluation(const EvalOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  const EvalConfig& config = options.config;
+  const EvalConfig config = with_resolved_paths(options.config);
   const dataset::SuccessProtocol protocol = dataset::success_protocol(config.protocol);
   if (!fs::is_directory(options.scenes_dir)) throw Error(cat(options.scenes_dir, ": scenes folder not found"));
   // the split: episode files, filtered by --first-episode-per-scene and --shard
   std::vector<Job> jobs;
   std::uint64_t global = 0;
-  for (const std::string& path : dataset::episode_files(options.episodes_dir)) {
+  const std::vector<std::string> episode_files = dataset::episode_files(options.episodes_dir);
+  for (const std::string& path : episode_files) {
     auto file = std::make_shared<const dataset::GoatFile>(dataset::read_goat_file(path));
     std::map<std::string, bool> scene_taken;
     for (size_t e = 0; e < file->episodes.size(); ++e, ++global) {
@@ -162,8 +207,8 @@ RunSummary run_evaluation(const EvalOptions& options) {
   }
   // the run folder: manifest (checked on resume), store
   const agent::PromptSet prompts = agent::PromptSet::load(config.stegnav.prompts_dir);
-  Manifest manifest = manifest_for_this_process(options.command_line);
-  manifest.config = to_json(config);
+  results::Manifest manifest = results::manifest_for_this_process(options.command_line);
+  manifest.config = to_json(options.config);
   manifest.seeds = {{"run", config.seed}, {"vlm_offline", config.vlm.offline.seed}};
   manifest.vlm_backend = config.agent == "stegnav" ? config.vlm.backend : "none";
   manifest.vlm_model = config.vlm.backend == "offline" ? "offline-reasoner-v1" : config.vlm.model;
@@ -176,18 +221,21 @@ RunSummary run_evaluation(const EvalOptions& options) {
   manifest.shard = options.shard;
   manifest.prompt_hashes = prompts.hashes();
   manifest.prompt_hashes["reask"] = vlm::reask_template_hash();
+  {
+    std::set<std::string> meshes;
+    for (const Job& job : jobs) meshes.insert(job.mesh_path);
+    manifest.files = data_files(config, prompts, episode_files, options.episodes_dir,
+                                std::vector<std::string>(meshes.begin(), meshes.end()), options.scenes_dir);
+  }
   create_folder(options.out_dir, "the run folder");
   if (options.resume && fs::exists(fs::path(options.out_dir) / "manifest.json")) {
-    Manifest previous = read_manifest(options.out_dir);
-    if (previous.config != manifest.config || previous.protocol != manifest.protocol ||
-        previous.agent != manifest.agent) {
-      throw Error(cat(options.out_dir, "/manifest.json: --resume with another config, protocol or agent"));
-    }
-    previous.resumes.push_back(ResumeEntry{iso8601_utc_now(), host_name(), options.command_line});
+    results::Manifest previous = results::read_manifest(options.out_dir);
+    results::check_compatible(previous, manifest, results::Compatibility::resume, options.out_dir + "/manifest.json", "--resume");
+    previous.resumes.push_back(results::ResumeEntry{results::iso8601_utc_now(), results::host_name(), options.command_line});
     manifest = previous;
   }
-  ResultStore store(options.out_dir, options.resume ? OpenMode::resume : OpenMode::create);
-  write_manifest(options.out_dir, manifest);
+  results::ResultStore store(options.out_dir, options.resume ? results::OpenMode::resume : results::OpenMode::create);
+  results::write_manifest(options.out_dir, manifest);
   if (options.write_traces) create_folder((fs::path(options.out_dir) / "traces").string(), "the traces folder");
 
   // what is left to do
@@ -196,15 +244,15 @@ RunSummary run_evaluation(const EvalOptions& options) {
   for (const Job& job : jobs) {
     const dataset::GoatEpisode& e = job.file->episodes[job.episode];
     subtasks_total += e.tasks.size();
-    if (!store.episode_done(EpisodeKey{e.scene_id, e.episode_id.str()})) todo.push_back(job);
+    if (!store.episode_done(results::EpisodeKey{e.scene_id, e.episode_id.str()})) todo.push_back(job);
   }
   ProgressReporter progress(jobs.size(), subtasks_total);
   size_t resumed_subtasks = 0;
   {
     size_t successes = 0;
     double spl = 0.0;
-    const std::vector<SubtaskResult> done = store.subtasks();
-    for (const SubtaskResult& s : done) successes += s.success, spl += s.spl;
+    const std::vector<results::SubtaskResult> done = store.subtasks();
+    for (const results::SubtaskResult& s : done) successes += s.success, spl += s.spl;
     progress.add_resumed(store.finished_episodes().size(), done.size(), successes, spl);
     resumed_subtasks = done.size();
   }
@@ -221,7 +269,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
     }
     return slot;
   };
-  const RoomPriors priors = read_room_priors_file("configs/priors/room_categories.json");
+  const RoomPriors priors = read_room_priors_file(config.stegnav.room_priors_path);
   EpisodeSettings settings;
   settings.simulator = config.simulator;
   settings.simulator.render.threads = 1;
@@ -239,7 +287,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
   agent::TraceImageSink image_sink = [&](const RgbImage& image) {
     std::string bytes(reinterpret_cast<const char*>(image.data()), image.values().size());
     bytes += cat(":", image.width(), "x", image.height());
-    const std::string name = "images/" + vlm::sha256_hex(bytes) + ".png";
+    const std::string name = "images/" + sha256_hex(bytes) + ".png";
     std::lock_guard<std::mutex> lock(images_mutex);
     if (images_written.insert(name).second) write_rgb_png((fs::path(options.out_dir) / "traces" / name).string(), image);
     return name;
@@ -273,7 +321,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
       const Job& job = todo[k];
       const dataset::GoatEpisode& e = job.file->episodes[job.episode];
       const auto t0 = std::chrono::steady_clock::now();
-      std::vector<SubtaskResult> results;
+      std::vector<results::SubtaskResult> results;
       std::string error;
       nlohmann::json trace;
       std::vector<RgbImage> maps;
@@ -303,7 +351,7 @@ RunSummary run_evaluation(const EvalOptions& options) {
             }
           }
         }
-        for (const SubtaskResult& r : results) {
+        for (const results::SubtaskResult& r : results) {
           store.append_subtask(r);
           progress.subtask_done(r.success, r.spl);
         }
@@ -326,13 +374,13 @@ RunSummary run_evaluation(const EvalOptions& options) {
   if (!fatal.empty()) throw Error(fatal);
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  RunSummary summary = summarise_run(store.subtasks(), store.episodes(), protocol, config.profile, wall);
+  results::RunSummary summary = results::summarise_run(store.subtasks(), store.episodes(), protocol, config.profile, wall);
   // the clock ran for this process only: its rate is over what it ran
   summary.timed_subtasks -= std::min(summary.timed_subtasks, resumed_subtasks);
   // a resume that found nothing left to run keeps the clock of the process
   // that finished the run (stegnav sweep --resume over finished configs)
   if (options.resume && todo.empty()) keep_previous_clock(options.out_dir, &summary);
-  write_run_summary(options.out_dir, summary);
+  results::write_run_summary(options.out_dir, summary);
   return summary;
 }
 

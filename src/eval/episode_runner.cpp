@@ -71,12 +71,12 @@ Camera image_goal_camera(const dataset::ImageGoal& goal) {
   return camera;
 }
 
-agent::Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
+Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
                         const std::string& episode_dir) {
   const dataset::Subtask& subtask = episode.tasks.at(task);
-  agent::Query query;
+  Query query;
   query.category = subtask.object_category;
-  query.modality = static_cast<agent::QueryModality>(static_cast<int>(subtask.modality));
+  query.modality = static_cast<QueryModality>(static_cast<int>(subtask.modality));
   if (subtask.modality == dataset::Modality::object) return query;
   const std::vector<const dataset::GoalInstance*> instances = dataset::accepted_instances(file, episode, task);
   STEGNAV_CHECK(!instances.empty(), "an instance subtask without its instance");
@@ -131,7 +131,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
 
   for (size_t t = 0; t < episode.tasks.size(); ++t) {
     const auto started = std::chrono::steady_clock::now();
-    SubtaskResult result;
+    results::SubtaskResult result;
     result.record.scene_id = episode.scene_id;
     result.record.episode_id = episode.episode_id;
     result.record.subtask_index = static_cast<int>(t);
@@ -158,8 +158,8 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
         throw Error(cat(dataset::episode_context(file, episode), "subtask ", t,
                         ": no view point of the goal is reachable from the start"));
       }
-      agent::Query query = make_query(file, episode, t, input.episode_dir);
-      if (query.modality == agent::QueryModality::image) {
+      Query query = make_query(file, episode, t, input.episode_dir);
+      if (query.modality == QueryModality::image) {
         // the detector runs on the goal image too: re-render its camera
         const dataset::ImageGoal& goal =
             instances.front()->image_goals.at(static_cast<size_t>(episode.tasks[t].image_index));

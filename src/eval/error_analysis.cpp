@@ -22,27 +22,27 @@ std::string category_of(const FailureEvidence& e, std::uint32_t id) {
 }  // namespace
 
 FailureCause classify_failure(const FailureEvidence& e) {
-  if (e.crashed) return {ErrorCategory::execution_or_stopping_failure, "the episode threw in this subtask"};
+  if (e.crashed) return {results::ErrorCategory::execution_or_stopping_failure, "the episode threw in this subtask"};
   if (e.called_stop) {
     if (e.final_instance && e.targets.count(*e.final_instance)) {
-      return {ErrorCategory::execution_or_stopping_failure,
+      return {results::ErrorCategory::execution_or_stopping_failure,
               cat("stopped at the right instance ", *e.final_instance, " but ", e.stop_distance_m,
                   " m from its view points")};
     }
     if (e.final_instance && category_of(e, *e.final_instance) == e.target_category) {
       if (e.instance_query) {
-        return {ErrorCategory::same_category_instance_confusion,
+        return {results::ErrorCategory::same_category_instance_confusion,
                 cat("stopped at instance ", *e.final_instance, " of the right category, not the queried one")};
       }
-      return {ErrorCategory::execution_or_stopping_failure,
+      return {results::ErrorCategory::execution_or_stopping_failure,
               cat("stopped near a ", e.target_category, " (", *e.final_instance, ") but outside the success radius")};
     }
     if (e.final_instance) {
-      return {ErrorCategory::target_grounding_failure,
+      return {results::ErrorCategory::target_grounding_failure,
               cat("stopped at a ", category_of(e, *e.final_instance), " (", *e.final_instance, "), not a ",
                   e.target_category)};
     }
-    return {ErrorCategory::target_grounding_failure, "stopped at something that is no target instance"};
+    return {results::ErrorCategory::target_grounding_failure, "stopped at something that is no target instance"};
   }
   // ran out of budget
   const bool known_before = intersects(e.targets, e.seen_before) || intersects(e.targets, e.reached_before);
@@ -55,20 +55,20 @@ FailureCause classify_failure(const FailureEvidence& e) {
     if (!e.targets.count(*decided) && category_of(e, *decided) == e.target_category) chose_other_instance = true;
   }
   if (known_before && !headed_for_target) {
-    return {ErrorCategory::memory_recall_failure,
+    return {results::ErrorCategory::memory_recall_failure,
             "a target instance was seen or reached earlier in the episode and not recalled"};
   }
   if (seen_now || known_before) {
     if (headed_for_target) {
-      return {ErrorCategory::execution_or_stopping_failure, "headed for the target but never stopped there"};
+      return {results::ErrorCategory::execution_or_stopping_failure, "headed for the target but never stopped there"};
     }
     if (chose_other_instance && e.instance_query) {
-      return {ErrorCategory::same_category_instance_confusion,
+      return {results::ErrorCategory::same_category_instance_confusion,
               "pursued another instance of the category while the target was in view"};
     }
-    return {ErrorCategory::target_grounding_failure, "the target was in view but never chosen"};
+    return {results::ErrorCategory::target_grounding_failure, "the target was in view but never chosen"};
   }
-  return {ErrorCategory::inefficient_exploration, "no target instance was ever seen"};
+  return {results::ErrorCategory::inefficient_exploration, "no target instance was ever seen"};
 }
 
 std::optional<std::uint32_t> identify_instance(const Box3f& node_box,

@@ -4,7 +4,7 @@
 
 namespace stegnav::eval {
 
-agent::SubtaskOutcome OracleAgent::run_subtask(const agent::Query& query, agent::Embodiment& body) {
+agent::SubtaskOutcome OracleAgent::run_subtask(const Query& query, agent::Embodiment& body) {
   (void)query;
   STEGNAV_CHECK(simulator_ != nullptr, "OracleAgent::prepare was not called");
   agent::SubtaskOutcome outcome;

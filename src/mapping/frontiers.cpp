@@ -1,5 +1,7 @@
 #include "stegnav/mapping/frontiers.hpp"
 
+#include "stegnav/core/config_fields.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -212,12 +214,7 @@ void FrontierConfig::validate(const std::string& where) const {
 
 FrontierConfig read_frontier_config(JsonFields fields) {
   FrontierConfig c;
-  fields.read("min_cells", &c.min_cells);
-  fields.read("max_span_deg", &c.max_span_deg);
-  fields.read("gain_dilation_m", &c.gain_dilation_m);
-  fields.read("approach_radius_m", &c.approach_radius_m);
-  fields.read("id_match_distance_m", &c.id_match_distance_m);
-  fields.finish();
+  read_config_fields(&fields, &c);
   c.validate(fields.section());
   return c;
 }

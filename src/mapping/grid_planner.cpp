@@ -1,5 +1,7 @@
 #include "stegnav/mapping/grid_planner.hpp"
 
+#include "stegnav/core/config_fields.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <queue>
@@ -27,11 +29,7 @@ void GridPlannerConfig::validate(const std::string& where) const {
 
 GridPlannerConfig read_grid_planner_config(JsonFields fields) {
   GridPlannerConfig c;
-  fields.read("agent_radius_m", &c.agent_radius_m);
-  fields.read("unexplored_traversable", &c.unexplored_traversable);
-  fields.read("unexplored_cost_factor", &c.unexplored_cost_factor);
-  fields.read("start_search_radius_m", &c.start_search_radius_m);
-  fields.finish();
+  read_config_fields(&fields, &c);
   c.validate(fields.section());
   return c;
 }

@@ -1,4 +1,4 @@
-#include "mapping/occupancy_columns.hpp"
+#include "occupancy_columns.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,14 @@
 #include "stegnav/mapping/occupancy_map.hpp"
 
+#include "stegnav/core/config_fields.hpp"
+
 #include <octomap/OcTree.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "mapping/occupancy_columns.hpp"
+#include "occupancy_columns.hpp"
 
 namespace stegnav::mapping {
 namespace {
@@ -107,15 +109,7 @@ void OccupancyMapConfig::validate(const std::string& where) const {
 
 OccupancyMapConfig read_occupancy_map_config(JsonFields fields) {
   OccupancyMapConfig c;
-  fields.read("resolution_m", &c.resolution_m);
-  fields.read("max_range_m", &c.max_range_m);
-  fields.read("pixel_stride", &c.pixel_stride);
-  fields.read("min_obstacle_height_m", &c.min_obstacle_height_m);
-  fields.read("agent_height_m", &c.agent_height_m);
-  fields.read("grid_margin_cells", &c.grid_margin_cells);
-  fields.read("hit_probability", &c.hit_probability);
-  fields.read("miss_probability", &c.miss_probability);
-  fields.finish();
+  read_config_fields(&fields, &c);
   c.validate(fields.section());
   return c;
 }

@@ -1,5 +1,7 @@
 #include "stegnav/mapping/scene_graph.hpp"
 
+#include "stegnav/core/config_fields.hpp"
+
 namespace stegnav::mapping {
 
 void SceneGraphConfig::validate(const std::string& where) const {
@@ -25,34 +27,9 @@ void SceneGraphConfig::validate(const std::string& where) const {
 
 SceneGraphConfig read_scene_graph_config(JsonFields fields) {
   SceneGraphConfig c;
-  JsonFields projection = fields.object("projection");
-  projection.read("stride_px", &c.projection.stride_px);
-  projection.read("min_depth_m", &c.projection.min_depth_m);
-  projection.read("max_depth_m", &c.projection.max_depth_m);
-  projection.read("depth_window_m", &c.projection.depth_window_m);
-  projection.read("box_quantile", &c.projection.box_quantile);
-  projection.finish();
-  fields.read("min_confidence", &c.min_confidence);
-  fields.read("min_points", &c.min_points);
-  fields.read("association_radius_m", &c.association_radius_m);
-  fields.read("box_margin_m", &c.box_margin_m);
-  fields.read("min_overlap", &c.min_overlap);
-  fields.read("appearance_weight", &c.appearance_weight);
-  fields.read("min_score", &c.min_score);
-  fields.read("cross_category_min_iou", &c.cross_category_min_iou);
-  fields.read("merge_every_steps", &c.merge_every_steps);
-  fields.read("merge_min_overlap", &c.merge_min_overlap);
-  fields.read("merge_min_similarity", &c.merge_min_similarity);
-  fields.read("edge_radius_m", &c.edge_radius_m);
-  fields.read("crop_padding", &c.crop_padding);
-  fields.finish();
+  read_config_fields(&fields, &c);
   c.validate(fields.section());
   return c;
-}
-
-SceneGraphConfig read_scene_graph_config_file(const std::string& path) {
-  const nlohmann::json file = read_json_file(path);
-  return read_scene_graph_config(JsonFields(file, path));
 }
 
 }  // namespace stegnav::mapping

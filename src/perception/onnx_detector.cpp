@@ -215,11 +215,6 @@ OnnxDetectorConfig read_onnx_detector_config(JsonFields fields) {
   return c;
 }
 
-OnnxDetectorConfig read_onnx_detector_config_file(const std::string& path) {
-  const nlohmann::json file = read_json_file(path);
-  return read_onnx_detector_config(JsonFields(file, path));
-}
-
 struct OnnxDetector::Network {
   cv::dnn::Net net;
 };

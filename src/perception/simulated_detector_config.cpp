@@ -1,37 +1,28 @@
 #include "stegnav/perception/simulated_detector_config.hpp"
 
-namespace stegnav::perception {
-namespace {
+#include "stegnav/core/config_fields.hpp"
 
-// "confusions": {"<true>": {"<reported>": probability, ...}, ...}; a given
-// table replaces the default one.
-void read_confusions(JsonFields* parent, SimulatedDetectorConfig* config) {
+namespace stegnav::perception {
+
+void read_confusion_table(JsonFields* parent, std::map<std::string, std::map<std::string, double>>* table) {
   if (!parent->has("confusions")) {
     parent->object("confusions");  // marks the (absent) key seen
     return;
   }
-  JsonFields table = parent->object("confusions");
+  JsonFields rows = parent->object("confusions");
   nlohmann::json raw;
   parent->read("confusions", &raw);
-  config->confusions.clear();
+  table->clear();
   for (auto it = raw.begin(); it != raw.end(); ++it) {
-    JsonFields row = table.object(it.key().c_str());
-    double sum = 0.0;
+    JsonFields row = rows.object(it.key().c_str());
     for (auto entry = it->begin(); entry != it->end(); ++entry) {
       double probability = 0.0;
-      row.read(entry.key().c_str(), &probability, [](double v) { return v >= 0 && v <= 1; },
-               "in [0, 1]");
-      config->confusions[it.key()][entry.key()] = probability;
-      sum += probability;
-    }
-    if (sum > 1.0 + 1e-9) {
-      throw Error(cat(table.where(it.key()), ": probabilities sum to ", sum, ": must be <= 1"));
+      row.read(entry.key().c_str(), &probability, [](double v) { return v >= 0 && v <= 1; }, "in [0, 1]");
+      (*table)[it.key()][entry.key()] = probability;
     }
     row.finish();
   }
 }
-
-}  // namespace
 
 std::map<std::string, std::map<std::string, double>> SimulatedDetectorConfig::default_confusions() {
   return {
@@ -78,36 +69,26 @@ void SimulatedDetectorConfig::validate(const std::string& where) const {
               false_positive_confidence_max <= 1,
           "false_positive_confidence_max", false_positive_confidence_max,
           "in [false_positive_confidence_min, 1]");
+  // "confusions": {"<true>": {"<reported>": probability, ...}, ...}
+  for (const auto& [truth, row] : confusions) {
+    double sum = 0.0;
+    for (const auto& [reported, probability] : row) {
+      if (!(probability >= 0 && probability <= 1)) {
+        throw Error(cat(where, ": confusions.", truth, ".", reported, " = ", probability, ": must be in [0, 1]"));
+      }
+      sum += probability;
+    }
+    if (sum > 1.0 + 1e-9) {
+      throw Error(cat(where, ": confusions.", truth, ": probabilities sum to ", sum, ": must be <= 1"));
+    }
+  }
 }
 
 SimulatedDetectorConfig read_simulated_detector_config(JsonFields fields) {
   SimulatedDetectorConfig c;
-  fields.read("miss_rate", &c.miss_rate);
-  fields.read("area_half_px", &c.area_half_px);
-  fields.read("area_slope", &c.area_slope);
-  fields.read("depth_ref_m", &c.depth_ref_m);
-  fields.read("depth_slope_per_m", &c.depth_slope_per_m);
-  fields.read("min_area_px", &c.min_area_px);
-  fields.read("erode_px", &c.erode_px);
-  fields.read("confidence_base", &c.confidence_base);
-  fields.read("confidence_gain", &c.confidence_gain);
-  fields.read("confidence_sd", &c.confidence_sd);
-  fields.read("confused_confidence_scale", &c.confused_confidence_scale);
-  fields.read("false_positives_per_view", &c.false_positives_per_view);
-  fields.read("false_positive_min_size", &c.false_positive_min_size);
-  fields.read("false_positive_max_size", &c.false_positive_max_size);
-  fields.read("false_positive_confidence_min", &c.false_positive_confidence_min);
-  fields.read("false_positive_confidence_max", &c.false_positive_confidence_max);
-  fields.read("structural_categories", &c.structural_categories);
-  read_confusions(&fields, &c);
-  fields.finish();
+  read_config_fields(&fields, &c);
   c.validate(fields.section());
   return c;
-}
-
-SimulatedDetectorConfig read_simulated_detector_config_file(const std::string& path) {
-  const nlohmann::json file = read_json_file(path);
-  return read_simulated_detector_config(JsonFields(file, path));
 }
 
 }  // namespace stegnav::perception

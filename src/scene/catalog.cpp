@@ -4,7 +4,7 @@
 #include <mutex>
 #include <set>
 
-#include "scene/catalog_model.hpp"
+#include "catalog_model.hpp"
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::scene {

@@ -1,4 +1,4 @@
-#include "scene/catalog_model.hpp"
+#include "catalog_model.hpp"
 
 #include <utility>
 

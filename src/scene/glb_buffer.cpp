@@ -1,4 +1,4 @@
-#include "scene/glb_buffer.hpp"
+#include "glb_buffer.hpp"
 
 #include <cstring>
 

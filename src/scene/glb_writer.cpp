@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "scene/glb_buffer.hpp"
+#include "glb_buffer.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "stegnav/core/data_paths.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/log.hpp"
 
@@ -110,7 +111,7 @@ FurnitureCatalog make_generator_catalog(const GeneratorConfig& config, ModelLoad
       throw Error(cat(config.assets_dir, ": the Sweet Home 3D assets are missing (no ", sh3d.string(),
                       "); run scripts/fetch-assets.sh ", config.assets_dir, " to fetch them, or use --catalog primitives"));
     }
-    rules = CategoryRules::read_file(config.category_rules);
+    rules = CategoryRules::read_file(resolve_data_path(config.category_rules));
   }
   return preload_models(make_catalog(config.catalog, config.assets_dir, rules), report);
 }

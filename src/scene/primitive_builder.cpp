@@ -1,4 +1,4 @@
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 
 #include <algorithm>
 

@@ -1,5 +1,5 @@
 // The built-in primitive catalog: every variant of every kind, built.
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 #include "stegnav/scene/catalog.hpp"
 
 namespace stegnav::scene {

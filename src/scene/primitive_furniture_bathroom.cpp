@@ -1,5 +1,5 @@
 // Built-in bathroom furniture: toilets, bathtubs, showers, towels.
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 
 namespace stegnav::scene {
 namespace {

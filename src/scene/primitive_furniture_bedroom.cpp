@@ -1,5 +1,5 @@
 // Built-in bedroom furniture: beds, nightstands, dressers, wardrobes, mirrors.
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 
 namespace stegnav::scene {
 namespace {

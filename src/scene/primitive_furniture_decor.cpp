@@ -1,7 +1,7 @@
 // Built-in decoration: plants, vases, rugs, clocks, pictures.
 #include <algorithm>
 
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 
 namespace stegnav::scene {
 namespace {

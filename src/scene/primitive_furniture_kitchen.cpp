@@ -2,7 +2,7 @@
 // ovens, counters, sinks, washing machines.
 #include <algorithm>
 
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 
 namespace stegnav::scene {
 namespace {

@@ -1,5 +1,5 @@
 // Built-in living-room furniture: screens, bookcases, cabinets, pianos, lamps.
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 
 namespace stegnav::scene {
 namespace {

@@ -1,7 +1,7 @@
 // Built-in seating: chairs, armchairs, sofas, stools, benches.
 #include <algorithm>
 
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 
 namespace stegnav::scene {
 namespace {

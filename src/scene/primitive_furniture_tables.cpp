@@ -1,5 +1,5 @@
 // Built-in tables: dining tables, coffee tables, desks.
-#include "scene/primitive_builder.hpp"
+#include "primitive_builder.hpp"
 
 namespace stegnav::scene {
 namespace {

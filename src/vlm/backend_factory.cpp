@@ -5,7 +5,7 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/vlm/offline_reasoner.hpp"
-#include "vlm/reply_text.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm {
 

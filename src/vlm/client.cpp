@@ -1,6 +1,6 @@
 #include "stegnav/vlm/client.hpp"
 
-#include "stegnav/vlm/sha256.hpp"
+#include "stegnav/core/sha256.hpp"
 
 namespace stegnav::vlm {
 

@@ -1,4 +1,4 @@
-#include "vlm/http_transport.hpp"
+#include "http_transport.hpp"
 
 #include <curl/curl.h>
 

@@ -8,7 +8,7 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
-#include "stegnav/vlm/base64.hpp"
+#include "stegnav/core/base64.hpp"
 
 namespace stegnav::vlm {
 

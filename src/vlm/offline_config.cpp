@@ -2,6 +2,8 @@
 // (visit_fields), for reading, validating and the identity's JSON.
 #include "stegnav/vlm/offline_reasoner.hpp"
 
+#include "stegnav/core/config_fields.hpp"
+
 namespace stegnav::vlm {
 namespace {
 
@@ -72,25 +74,38 @@ void visit_fields(W& w, F f) {
 }
 
 template <typename W>
-void read_weights(JsonFields fields, W* weights) {
-  visit_fields(*weights, [&](const char* key, double& value, Range range) {
-    fields.read(key, &value, [range](double v) { return in_range(v, range); }, requirement(range));
-  });
-  fields.finish();
-}
-
-template <typename W>
 void check_weights(const std::string& where, const W& weights) {
   visit_fields(weights, [&](const char* key, const double& value, Range range) {
     if (!in_range(value, range)) throw Error(cat(where, ".", key, " = ", value, ": must be ", requirement(range)));
   });
 }
 
-template <typename W>
-nlohmann::json weights_json(const W& weights) {
-  nlohmann::json out = nlohmann::json::object();
-  visit_fields(weights, [&](const char* key, const double& value, Range) { out[key] = value; });
-  return out;
+// One weights struct as a nested object of the field list.
+template <typename Archive, typename W>
+void weights_group(Archive* a, const char* key, W* weights) {
+  a->group(key, [weights](auto* g) {
+    visit_fields(*weights, [g](const char* name, double& value, Range range) {
+      g->field(name, &value, [range](double v) { return in_range(v, range); }, requirement(range));
+    });
+  });
+}
+
+// The field list of the "offline" section.
+template <typename Archive>
+void offline_fields(Archive* a, OfflineReasonerConfig* c) {
+  a->field_as(
+      "seed", &c->seed, [](std::uint64_t v) { return static_cast<std::int64_t>(v); },
+      [](std::int64_t v) { return static_cast<std::uint64_t>(v); }, [](std::int64_t v) { return v >= 0; }, ">= 0");
+  const auto non_empty = [](const std::string& v) { return !v.empty(); };
+  a->field("priors_path", &c->priors_path, non_empty, "non-empty");
+  a->field("room_priors_path", &c->room_priors_path, non_empty, "non-empty");
+  a->field("noise", &c->noise, [](double v) { return v >= 0.0; }, ">= 0");
+  a->field("centre_fraction", &c->centre_fraction, [](double v) { return v > 0.0 && v <= 1.0; }, "in (0, 1]");
+  weights_group(a, "prefilter", &c->prefilter);
+  weights_group(a, "grounding", &c->grounding);
+  weights_group(a, "navigation", &c->navigation);
+  weights_group(a, "verification", &c->verification);
+  weights_group(a, "identity", &c->identity);
 }
 
 }  // namespace
@@ -109,36 +124,14 @@ void OfflineReasonerConfig::validate(const std::string& where) const {
   check_weights(cat(where, ": offline.identity"), identity);
 }
 
-nlohmann::json OfflineReasonerConfig::to_json() const {
-  return {{"seed", seed},
-          {"priors_path", priors_path},
-          {"room_priors_path", room_priors_path},
-          {"noise", noise},
-          {"centre_fraction", centre_fraction},
-          {"prefilter", weights_json(prefilter)},
-          {"grounding", weights_json(grounding)},
-          {"navigation", weights_json(navigation)},
-          {"verification", weights_json(verification)},
-          {"identity", weights_json(identity)}};
-}
+void OfflineReasonerConfig::serialize(ConfigReader* a) { offline_fields(a, this); }
+void OfflineReasonerConfig::serialize(ConfigWriter* a) { offline_fields(a, this); }
+
+nlohmann::json OfflineReasonerConfig::to_json() const { return config_to_json(*this); }
 
 OfflineReasonerConfig read_offline_reasoner_config(JsonFields fields) {
   OfflineReasonerConfig config;
-  std::int64_t seed = static_cast<std::int64_t>(config.seed);
-  fields.read("seed", &seed, [](std::int64_t v) { return v >= 0; }, ">= 0");
-  config.seed = static_cast<std::uint64_t>(seed);
-  const auto non_empty = [](const std::string& v) { return !v.empty(); };
-  fields.read("priors_path", &config.priors_path, non_empty, "non-empty");
-  fields.read("room_priors_path", &config.room_priors_path, non_empty, "non-empty");
-  fields.read("noise", &config.noise, [](double v) { return v >= 0.0; }, ">= 0");
-  fields.read("centre_fraction", &config.centre_fraction, [](double v) { return v > 0.0 && v <= 1.0; },
-              "in (0, 1]");
-  read_weights(fields.object("prefilter"), &config.prefilter);
-  read_weights(fields.object("grounding"), &config.grounding);
-  read_weights(fields.object("navigation"), &config.navigation);
-  read_weights(fields.object("verification"), &config.verification);
-  read_weights(fields.object("identity"), &config.identity);
-  fields.finish();
+  read_config_fields(&fields, &config);
   return config;
 }
 

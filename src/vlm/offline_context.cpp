@@ -1,7 +1,7 @@
 // What the five rule sets share: the seeded noise, category and room links.
 #include <algorithm>
 
-#include "vlm/offline_rules.hpp"
+#include "offline_rules.hpp"
 
 namespace stegnav::vlm::offline {
 namespace {

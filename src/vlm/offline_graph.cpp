@@ -1,10 +1,10 @@
-#include "vlm/offline_graph.hpp"
+#include "offline_graph.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-#include "vlm/offline_text.hpp"
-#include "vlm/reply_text.hpp"
+#include "offline_text.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm::offline {
 namespace {

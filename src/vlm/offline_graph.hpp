@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "vlm/offline_prompt.hpp"
+#include "offline_prompt.hpp"
 
 namespace stegnav::vlm::offline {
 

@@ -1,8 +1,8 @@
 // Prompt 5, identity of a new goal with a reached one: compare the
 // instance-specific evidence of the two queries, never the category alone.
-#include "vlm/offline_image.hpp"
-#include "vlm/offline_rules.hpp"
-#include "vlm/reply_text.hpp"
+#include "offline_image.hpp"
+#include "offline_rules.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm::offline {
 namespace {

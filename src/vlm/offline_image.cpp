@@ -1,4 +1,4 @@
-#include "vlm/offline_image.hpp"
+#include "offline_image.hpp"
 
 #include <algorithm>
 #include <cmath>

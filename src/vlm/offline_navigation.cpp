@@ -7,10 +7,10 @@
 #include <map>
 #include <optional>
 
-#include "vlm/offline_graph.hpp"
-#include "vlm/offline_image.hpp"
-#include "vlm/offline_rules.hpp"
-#include "vlm/reply_text.hpp"
+#include "offline_graph.hpp"
+#include "offline_image.hpp"
+#include "offline_rules.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm::offline {
 namespace {

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <map>
 
-#include "vlm/offline_graph.hpp"
-#include "vlm/offline_rules.hpp"
-#include "vlm/reply_text.hpp"
+#include "offline_graph.hpp"
+#include "offline_rules.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm::offline {
 namespace {

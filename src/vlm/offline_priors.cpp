@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "stegnav/vlm/sha256.hpp"
+#include "stegnav/core/sha256.hpp"
 
 namespace stegnav::vlm {
 namespace {

@@ -1,8 +1,8 @@
-#include "vlm/offline_prompt.hpp"
+#include "offline_prompt.hpp"
 
 #include <algorithm>
 
-#include "vlm/reply_text.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm::offline {
 namespace {

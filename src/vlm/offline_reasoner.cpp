@@ -4,21 +4,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "stegnav/vlm/sha256.hpp"
-#include "vlm/offline_rules.hpp"
+#include "stegnav/core/sha256.hpp"
+#include "offline_rules.hpp"
 
 namespace stegnav::vlm {
 namespace {
 
 constexpr const char* kCannotAnswer = "I cannot answer this request.";
-
-std::string file_sha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(cat(path, ": cannot open file"));
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  return sha256_hex(bytes.str());
-}
 
 // Estimated tokens of a text: a quarter of its characters, rounded up.
 long text_tokens(size_t characters) { return static_cast<long>((characters + 3) / 4); }
@@ -28,7 +20,7 @@ long text_tokens(size_t characters) { return static_cast<long>((characters + 3) 
 OfflineReasoner::OfflineReasoner(OfflineReasonerConfig config, ImageEncoding encoding)
     : OfflineReasoner(config, read_reasoner_priors_file(config.priors_path),
                       read_room_priors_file(config.room_priors_path), encoding) {
-  room_priors_sha256_ = file_sha256(config_.room_priors_path);
+  room_priors_sha256_ = file_sha256_hex(config_.room_priors_path);
 }
 
 OfflineReasoner::OfflineReasoner(OfflineReasonerConfig config, ReasonerPriors priors, RoomPriors room_priors,

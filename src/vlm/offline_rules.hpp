@@ -11,8 +11,8 @@
 #include "stegnav/core/room_priors.hpp"
 #include "stegnav/vlm/offline_priors.hpp"
 #include "stegnav/vlm/offline_reasoner.hpp"
-#include "vlm/offline_prompt.hpp"
-#include "vlm/offline_text.hpp"
+#include "offline_prompt.hpp"
+#include "offline_text.hpp"
 
 namespace stegnav::vlm::offline {
 

@@ -1,11 +1,11 @@
-#include "vlm/offline_text.hpp"
+#include "offline_text.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
 
-#include "vlm/reply_text.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm::offline {
 namespace {

@@ -2,9 +2,9 @@
 // lists the target close enough (and, for instance queries, its view agrees
 // with the reference image or the description's colour, and the
 // observations show a neighbour the description names).
-#include "vlm/offline_graph.hpp"
-#include "vlm/offline_image.hpp"
-#include "vlm/offline_rules.hpp"
+#include "offline_graph.hpp"
+#include "offline_image.hpp"
+#include "offline_rules.hpp"
 
 namespace stegnav::vlm::offline {
 

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "stegnav/core/error.hpp"
-#include "vlm/http_transport.hpp"
+#include "http_transport.hpp"
 
 namespace stegnav::vlm {
 namespace {

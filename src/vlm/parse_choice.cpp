@@ -3,7 +3,7 @@
 #include <cctype>
 
 #include "stegnav/vlm/output_parsers.hpp"
-#include "vlm/reply_text.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm {
 namespace {

@@ -1,4 +1,4 @@
-#include "vlm/reply_text.hpp"
+#include "reply_text.hpp"
 
 #include <algorithm>
 #include <cctype>

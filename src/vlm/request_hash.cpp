@@ -1,7 +1,7 @@
 #include "stegnav/vlm/request_hash.hpp"
 
 #include "stegnav/core/error.hpp"
-#include "stegnav/vlm/sha256.hpp"
+#include "stegnav/core/sha256.hpp"
 
 namespace stegnav::vlm {
 

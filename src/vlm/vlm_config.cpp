@@ -1,46 +1,20 @@
 #include "stegnav/vlm/vlm_config.hpp"
 
+#include "stegnav/core/config_fields.hpp"
 #include "stegnav/vlm/openai_wire.hpp"
 
 namespace stegnav::vlm {
 namespace {
 
-void read_timeouts(JsonFields fields, VlmConfig* config) {
-  fields.read("connect_ms", &config->connect_timeout_ms, [](long v) { return v >= 1; }, ">= 1");
-  fields.read("total_ms", &config->total_timeout_ms, [](long v) { return v >= 1; }, ">= 1");
-  fields.finish();
-}
-
-void read_retries(JsonFields fields, RetryPolicy* retry) {
-  fields.read("max_retries", &retry->max_retries, [](int v) { return v >= 0 && v <= 100; }, "in [0, 100]");
-  fields.read("initial_backoff_ms", &retry->initial_backoff_ms, [](double v) { return v > 0; }, "> 0");
-  fields.read("max_backoff_ms", &retry->max_backoff_ms, [](double v) { return v > 0; }, "> 0");
-  fields.read("max_retry_after_ms", &retry->max_retry_after_ms, [](double v) { return v >= 0; }, ">= 0");
-  fields.finish();
-}
-
-void read_image(JsonFields fields, ImageEncoding* image) {
-  fields.read("size_px", &image->size_px, [](int v) { return v >= 0 && v <= 4096; },
-              "0 (keep) or in [1, 4096]");
-  std::string format(to_string(image->format));
-  fields.read("format", &format, [](const std::string& v) { return v == "png" || v == "jpeg"; },
-              "png or jpeg");
-  image->format = parse_image_format(format);
-  fields.read("jpeg_quality", &image->jpeg_quality, [](int v) { return v >= 1 && v <= 100; },
-              "in [1, 100]");
-  fields.read("detail", &image->detail, [](const std::string& v) {
-    return v == "auto" || v == "low" || v == "high";
-  }, "auto, low or high");
-  fields.finish();
-}
-
 // "prices": {"<model>": {"input_per_million_usd": x, "output_per_million_usd": y}, ...}
 void read_prices(JsonFields* parent, PriceTable* prices) {
   nlohmann::json table = nlohmann::json::object();
   parent->read("prices", &table);
+  if (!parent->has("prices")) return;
   // the dotted path of "prices" inside the file, for messages
   const std::string path = parent->where("prices").substr(parent->source().size() + 2);
   JsonFields all(table, parent->source(), path);
+  prices->clear();
   for (auto it = table.begin(); it != table.end(); ++it) {
     JsonFields entry = all.object(it.key().c_str());
     Price price;
@@ -50,6 +24,68 @@ void read_prices(JsonFields* parent, PriceTable* prices) {
     entry.finish();
     (*prices)[it.key()] = price;
   }
+}
+
+nlohmann::json prices_json(const PriceTable& prices) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [model, price] : prices) {
+    out[model] = {{"input_per_million_usd", price.input_per_million_usd},
+                  {"output_per_million_usd", price.output_per_million_usd}};
+  }
+  return out;
+}
+
+// The field list of the "vlm" section: read, written and compared through it.
+template <typename Archive>
+void vlm_fields(Archive* a, VlmConfig* c) {
+  a->field("backend", &c->backend, [](const std::string& v) { return v == "offline" || v == "openai"; },
+           "offline or openai");
+  a->field("base_url", &c->base_url);
+  a->field("model", &c->model, [](const std::string& v) { return !v.empty(); }, "non-empty");
+  a->field("api_key_env", &c->api_key_env);
+  a->field("api_key_file", &c->api_key_file);
+  a->field("cache_dir", &c->cache_dir);
+  a->field_as(
+      "cache_mode", &c->cache_mode, [](CacheMode m) { return std::string(to_string(m)); },
+      [](const std::string& v) { return parse_cache_mode(v); },
+      [](const std::string& v) { return v == "off" || v == "record" || v == "replay" || v == "replay_or_record"; },
+      "off, record, replay or replay_or_record");
+  a->field("temperature", &c->temperature, [](double v) { return v >= 0 && v <= 2; }, "in [0, 2]");
+  a->field("max_tokens", &c->max_tokens, [](int v) { return v >= 1; }, ">= 1");
+  a->field("max_tokens_field", &c->max_tokens_field,
+           [](const std::string& v) { return v == "max_completion_tokens" || v == "max_tokens"; },
+           "max_completion_tokens or max_tokens");
+  a->field("n", &c->n, [](int v) { return v >= 1 && v <= 128; }, "in [1, 128]");
+  a->group("image", [c](auto* g) {
+    ImageEncoding& image = c->image;
+    g->field("size_px", &image.size_px, [](int v) { return v >= 0 && v <= 4096; }, "0 (keep) or in [1, 4096]");
+    g->field_as(
+        "format", &image.format, [](ImageFormat f) { return std::string(to_string(f)); },
+        [](const std::string& v) { return parse_image_format(v); },
+        [](const std::string& v) { return v == "png" || v == "jpeg"; }, "png or jpeg");
+    g->field("jpeg_quality", &image.jpeg_quality, [](int v) { return v >= 1 && v <= 100; }, "in [1, 100]");
+    g->field("detail", &image.detail,
+             [](const std::string& v) { return v == "auto" || v == "low" || v == "high"; }, "auto, low or high");
+  });
+  a->group("timeouts", [c](auto* g) {
+    g->field("connect_ms", &c->connect_timeout_ms, [](long v) { return v >= 1; }, ">= 1");
+    g->field("total_ms", &c->total_timeout_ms, [](long v) { return v >= 1; }, ">= 1");
+  });
+  a->group("retries", [c](auto* g) {
+    RetryPolicy& retry = c->retries;
+    g->field("max_retries", &retry.max_retries, [](int v) { return v >= 0 && v <= 100; }, "in [0, 100]");
+    g->field("initial_backoff_ms", &retry.initial_backoff_ms, [](double v) { return v > 0; }, "> 0");
+    g->field("max_backoff_ms", &retry.max_backoff_ms, [](double v) { return v > 0; }, "> 0");
+    g->field("max_retry_after_ms", &retry.max_retry_after_ms, [](double v) { return v >= 0; }, ">= 0");
+  });
+  a->field("concurrency", &c->concurrency, [](int v) { return v >= 1 && v <= 1024; }, "in [1, 1024]");
+  if constexpr (Archive::kReading) {
+    read_prices(&a->fields(), &c->prices);
+  } else {
+    nlohmann::json prices = prices_json(c->prices);
+    a->json("prices", &prices);
+  }
+  a->section("offline", &c->offline);
 }
 
 }  // namespace
@@ -74,40 +110,14 @@ void VlmConfig::validate(const std::string& where) const {
   offline.validate(where);
 }
 
+void VlmConfig::serialize(ConfigReader* a) { vlm_fields(a, this); }
+void VlmConfig::serialize(ConfigWriter* a) { vlm_fields(a, this); }
+
 VlmConfig read_vlm_config(JsonFields fields) {
   VlmConfig config;
-  fields.read("backend", &config.backend,
-              [](const std::string& v) { return v == "offline" || v == "openai"; }, "offline or openai");
-  fields.read("base_url", &config.base_url);
-  fields.read("model", &config.model, [](const std::string& v) { return !v.empty(); }, "non-empty");
-  fields.read("api_key_env", &config.api_key_env);
-  fields.read("api_key_file", &config.api_key_file);
-  fields.read("cache_dir", &config.cache_dir);
-  std::string mode(to_string(config.cache_mode));
-  fields.read("cache_mode", &mode, [](const std::string& v) {
-    return v == "off" || v == "record" || v == "replay" || v == "replay_or_record";
-  }, "off, record, replay or replay_or_record");
-  config.cache_mode = parse_cache_mode(mode);
-  fields.read("temperature", &config.temperature, [](double v) { return v >= 0 && v <= 2; }, "in [0, 2]");
-  fields.read("max_tokens", &config.max_tokens, [](int v) { return v >= 1; }, ">= 1");
-  fields.read("max_tokens_field", &config.max_tokens_field, [](const std::string& v) {
-    return v == "max_completion_tokens" || v == "max_tokens";
-  }, "max_completion_tokens or max_tokens");
-  fields.read("n", &config.n, [](int v) { return v >= 1 && v <= 128; }, "in [1, 128]");
-  read_image(fields.object("image"), &config.image);
-  read_timeouts(fields.object("timeouts"), &config);
-  read_retries(fields.object("retries"), &config.retries);
-  fields.read("concurrency", &config.concurrency, [](int v) { return v >= 1 && v <= 1024; }, "in [1, 1024]");
-  read_prices(&fields, &config.prices);
-  config.offline = read_offline_reasoner_config(fields.object("offline"));
-  fields.finish();
+  read_config_fields(&fields, &config);
   config.validate(fields.section());
   return config;
-}
-
-VlmConfig read_vlm_config_file(const std::string& path) {
-  const nlohmann::json file = read_json_file(path);
-  return read_vlm_config(JsonFields(file, path));
 }
 
 void apply_vlm_overrides(const VlmOverrides& overrides, VlmConfig* config) {

@@ -4,7 +4,7 @@
 
 #include "stegnav/agent/agent_config.hpp"
 #include "stegnav/agent/event_graph.hpp"
-#include "stegnav/agent/query.hpp"
+#include "stegnav/core/query.hpp"
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::agent {

@@ -4,7 +4,7 @@
 
 #include "stegnav/agent/prompt_template.hpp"
 #include "stegnav/core/error.hpp"
-#include "stegnav/vlm/sha256.hpp"
+#include "stegnav/core/sha256.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -27,7 +27,7 @@ TEST_CASE("prompt template: markers, images in place, comments dropped", "[agent
       "# a comment\n[system]\nYou find <B> things.\n[user]\nQuestion: <QUESTION>\n<REFERENCE_IMAGE>\n"
       "Format <ID> stays.\n<ITEMS>\nEnd.\n";
   const PromptTemplate t = PromptTemplate::load(write(dir, "t.txt", text), vlm::PromptKind::navigation);
-  CHECK(t.hash() == vlm::sha256_hex(text));
+  CHECK(t.hash() == sha256_hex(text));
   PromptFields fields;
   fields.text["B"] = "50";
   fields.text["QUESTION"] = "Can you find the chair?";

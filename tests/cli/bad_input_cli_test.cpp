@@ -521,15 +521,17 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
   const House& h = house();
   TempDir dir("stegnav-bad-disk");
   const std::string disk = dir.path("disk");
-  // a 1 MiB tmpfs with 12 KiB left (the filler is the space freed later);
-  // without mount rights, a 4 KiB file-size limit instead
+  // a 1 MiB tmpfs with 20 KiB left (the filler is the space freed later; the
+  // manifest, which names every setting and data file, takes 12 KiB of it, so
+  // the first episode's lines fit and the second's do not); without mount
+  // rights, a 12 KiB file-size limit instead (the manifest fits under it)
   Tmpfs tmpfs(disk, "size=1m");
   const std::string filler = disk + "/filler";
   std::string limit;  // the shell prefix that makes writes fail
   if (tmpfs.mounted()) {
-    write_text(filler, std::string(1012 * 1024, '\0'));
+    write_text(filler, std::string(1004 * 1024, '\0'));
   } else {
-    limit = "trap '' XFSZ; ulimit -f 4; ";
+    limit = "trap '' XFSZ; ulimit -f 12; ";
   }
   auto limited = [&](const std::string& arguments) {
     return run_command("bash -c " + shell_quote(limit + stegnav_in_source_command(arguments)));
@@ -544,6 +546,11 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
   };
 
   SECTION("result lines") {
+    if (!tmpfs.mounted()) {
+      // a file-size limit the manifest fits under is more than this split's result lines need
+      WARN("cannot mount a tmpfs: the full disk under result lines is not run (traces and render are)");
+      return;
+    }
     const std::string out = disk + "/run";
     const CommandResult full = limited(eval_command(h.scenes, h.episodes, out, "--no-traces"));
     check_disk_error(full, out + "/");

@@ -93,6 +93,44 @@ TEST_CASE("eval cli: a STEGNav run writes the result files the issue lists", "[c
   // a second run into the same folder without --resume is refused
   const CommandResult refused = stegnav_in_source(eval_command(out, "--max-episodes 1"));
   CHECK(refused.exit_code == 1);
+
+  // the manifest names every data file the run read, with its SHA-256
+  const nlohmann::json files = manifest.at("files");
+  for (const char* role : {"prompt grounding.txt", "prompt navigation.txt", "priors agent room_categories",
+                           "priors offline reasoner", "priors offline room_categories"}) {
+    INFO(role);
+    REQUIRE(files.contains(role));
+    CHECK(files.at(role).at("sha256").get<std::string>().size() == 64);
+  }
+  size_t episode_files = 0, scene_files = 0;
+  for (auto it = files.begin(); it != files.end(); ++it) {
+    episode_files += it.key().rfind("episodes ", 0) == 0;
+    scene_files += it.key().rfind("scene ", 0) == 0;
+  }
+  CHECK(episode_files == 1);
+  CHECK(scene_files == 3);  // the mesh, the semantic mesh and semantic.txt
+
+  // --resume refuses another setting of any section, naming the field
+  const std::string changed = out_dir.root() + "/changed.json";
+  write_json(changed, default_config_with({{"detector", {{"false_positives_per_view", 0.2}}}}));
+  const CommandResult other_config = stegnav_in_source(eval_command(out, "--max-episodes 1 --resume") +
+                                                       " --config " + shell_quote(changed));
+  CHECK(other_config.exit_code == 1);
+  CHECK(other_config.stderr_text == "stegnav eval: error: --resume: detector.false_positives_per_view is 0.2 here "
+                                    "but 0.1 in " + out + "/manifest.json\n");
+  // ... and a data file whose bytes changed (a prompt of another data root)
+  const std::string data = out_dir.root() + "/data";
+  std::filesystem::create_directories(data);
+  std::filesystem::copy(source_dir() + "/configs", data + "/configs", std::filesystem::copy_options::recursive);
+  std::filesystem::copy(source_dir() + "/templates", data + "/templates", std::filesystem::copy_options::recursive);
+  std::ofstream(data + "/configs/prompts/grounding.txt", std::ios::app) << "\n";
+  const CommandResult other_prompt = stegnav_in_source(eval_command(out, "--max-episodes 1 --resume"),
+                                                       "STEGNAV_DATA_DIR=" + shell_quote(data));
+  CHECK(other_prompt.exit_code == 1);
+  CHECK_THAT(other_prompt.stderr_text,
+             Catch::Contains("stegnav eval: error: --resume: file prompt grounding.txt is sha256 ") &&
+                 Catch::Contains(" in " + out + "/manifest.json"));
+  CHECK(read_jsonl(out + "/subtasks.jsonl").size() == subtasks.size());
 }
 
 TEST_CASE("eval cli: bad options give one clear line and exit 1", "[cli]") {

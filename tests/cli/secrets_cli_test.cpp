@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stegnav/core/error.hpp"
-#include "stegnav/vlm/base64.hpp"
+#include "stegnav/core/base64.hpp"
 #include "support/eval_runs.hpp"
 #include "support/fault_server.hpp"
 #include "support/temp_dir.hpp"
@@ -31,7 +31,7 @@ constexpr const char* kKey = "sk-stegnav-secret-test-7Qf2Lx9RmZ4vWc8Tn1Ys6Hb3Kd5
 constexpr const char* kKeyVariable = "STEGNAV_SECRET_TEST_API_KEY";
 
 std::string base64_of(const std::string& text) {
-  return vlm::base64_encode(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+  return base64_encode(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
 }
 
 // What must not appear anywhere: the key, "Bearer <key>", and their base64

@@ -1,7 +1,13 @@
 #include <catch2/catch.hpp>
 
+#include <functional>
+#include <vector>
+
+#include "stegnav/core/config_fields.hpp"
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/eval/eval_config.hpp"
+#include "stegnav/results/manifest.hpp"
 #include "support/run_command.hpp"
 
 namespace stegnav::eval {
@@ -43,10 +49,10 @@ TEST_CASE("eval config: the default profile lowers only the resolution", "[eval]
   CHECK(def.simulator.camera.hfov_deg == 120.0);
   nlohmann::json def_agent = to_json(def).at("agent_config");
   nlohmann::json paper_agent = to_json(paper).at("agent_config");
-  CHECK(def_agent.at("occupancy_pixel_stride") == 4);  // the same density at a fifth of the side
-  CHECK(paper_agent.at("occupancy_pixel_stride") == 20);
-  def_agent.erase("occupancy_pixel_stride");
-  paper_agent.erase("occupancy_pixel_stride");
+  CHECK(def_agent.at("occupancy").at("pixel_stride") == 4);  // the same density at a fifth of the side
+  CHECK(paper_agent.at("occupancy").at("pixel_stride") == 20);
+  def_agent["occupancy"].erase("pixel_stride");
+  paper_agent["occupancy"].erase("pixel_stride");
   CHECK(def_agent == paper_agent);
   const EvalConfig hm3d = read_eval_config_file(test::source_dir() + "/configs/paper_objectnav.json");
   CHECK(hm3d.protocol == "objectnav");
@@ -61,6 +67,77 @@ TEST_CASE("eval config: a typo names the file and the field", "[eval]") {
   CHECK_THROWS_WITH(read_eval_config(agent, "mine.json"), Catch::Contains("agent"));
   const nlohmann::json ablation = {{"agent_config", {{"ablation", "most"}}}};
   CHECK_THROWS_WITH(read_eval_config(ablation, "mine.json"), Catch::Contains("unknown ablation 'most'"));
+}
+
+TEST_CASE("eval config: what the manifest writes reads back to the same config, every field", "[eval]") {
+  for (const char* profile : {"paper.json", "default.json", "paper_objectnav.json"}) {
+    INFO(profile);
+    const EvalConfig c = read_eval_config_file(test::source_dir() + "/configs/" + profile);
+    const nlohmann::json written = to_json(c);
+    CHECK(to_json(read_eval_config(written, "manifest.json: config")) == written);
+  }
+  // every section is there, nested as a profile spells it
+  const nlohmann::json j = to_json(EvalConfig{});
+  for (const char* section : {"camera", "body", "render", "nav", "embodiment", "detector", "agent_config", "vlm"}) {
+    CHECK(j.at(section).is_object());
+  }
+  CHECK(j.at("agent_config").at("planner").at("start_search_radius_m") == 0.5);
+  CHECK(j.at("agent_config").at("arrive_distance_m") == 0.6);
+  CHECK(j.at("agent_config").at("scene_graph").at("projection").at("stride_px") == 2);
+  CHECK(j.at("detector").at("confusions").at("table").at("desk") == 0.1);
+  CHECK(j.at("vlm").at("retries").at("max_retries") == 4);
+  CHECK(j.at("vlm").at("offline").at("navigation").at("revisit_penalty").is_number());
+}
+
+TEST_CASE("eval config: --resume refuses a change in any section, naming the field", "[eval]") {
+  const EvalConfig base = read_eval_config_file(test::source_dir() + "/configs/default.json");
+  struct Change {
+    const char* field;  // dotted path, as the message names it
+    std::function<void(EvalConfig*)> apply;
+  };
+  const std::vector<Change> changes = {
+      {"seed", [](EvalConfig* c) { c->seed = 7; }},
+      {"camera.width_px", [](EvalConfig* c) { c->simulator.camera.width_px = 320; }},
+      {"camera.pitch_deg", [](EvalConfig* c) { c->camera_pitch_deg = -20; }},
+      {"body.turn_deg", [](EvalConfig* c) { c->simulator.body.turn_deg = 15; }},
+      {"render.renderer", [](EvalConfig* c) { c->simulator.renderer = sim::RendererKind::osmesa; }},
+      {"nav.agent_radius_m", [](EvalConfig* c) { c->nav.agent_radius_m = 0.2; }},
+      {"embodiment.max_actions", [](EvalConfig* c) { c->embodiment.max_actions = 400; }},
+      {"detector.false_positives_per_view", [](EvalConfig* c) { c->detector.false_positives_per_view = 0.2; }},
+      {"detector.confusions.chair.stool", [](EvalConfig* c) { c->detector.confusions["chair"]["stool"] = 0.2; }},
+      {"agent_config.ablation", [](EvalConfig* c) { c->stegnav.ablation = agent::parse_ablation("sg"); }},
+      {"agent_config.arrive_distance_m", [](EvalConfig* c) { c->stegnav.arrive_distance_m = 0.5; }},
+      {"agent_config.object_commit_segments", [](EvalConfig* c) { c->stegnav.object_commit_segments = 3; }},
+      {"agent_config.room_priors_path", [](EvalConfig* c) { c->stegnav.room_priors_path = "rooms.json"; }},
+      {"agent_config.planner.agent_radius_m", [](EvalConfig* c) { c->stegnav.planner.agent_radius_m = 0.3; }},
+      {"agent_config.occupancy.max_range_m", [](EvalConfig* c) { c->stegnav.occupancy.max_range_m = 4; }},
+      {"agent_config.frontiers.id_match_distance_m", [](EvalConfig* c) { c->stegnav.frontiers.id_match_distance_m = 2; }},
+      {"agent_config.scene_graph.projection.stride_px", [](EvalConfig* c) { c->stegnav.scene_graph.projection.stride_px = 3; }},
+      {"vlm.max_tokens", [](EvalConfig* c) { c->vlm.max_tokens = 1024; }},
+      {"vlm.image.size_px", [](EvalConfig* c) { c->vlm.image.size_px = 256; }},
+      {"vlm.retries.max_retries", [](EvalConfig* c) { c->vlm.retries.max_retries = 1; }},
+      {"vlm.offline.noise", [](EvalConfig* c) { c->vlm.offline.noise = 0.1; }},
+      {"vlm.offline.navigation.revisit_penalty", [](EvalConfig* c) { c->vlm.offline.navigation.revisit_penalty = 0.9; }},
+  };
+  results::Manifest previous;
+  previous.config = to_json(base);
+  for (const Change& change : changes) {
+    INFO(change.field);
+    EvalConfig changed = base;
+    change.apply(&changed);
+    results::Manifest now = previous;
+    now.config = to_json(changed);
+    const std::string before = config_differences(previous.config, now.config).size() == 1
+                                   ? config_differences(previous.config, now.config)[0].here.dump()
+                                   : "";
+    REQUIRE(config_differences(now.config, previous.config).size() == 1);
+    const ConfigDifference d = config_differences(now.config, previous.config).front();
+    CHECK(d.path == change.field);
+    CHECK_THROWS_WITH(results::check_compatible(previous, now, results::Compatibility::resume, "RUN/manifest.json",
+                                                "--resume"),
+                      cat("--resume: ", change.field, " is ", d.here.dump(), " here but ", before,
+                          " in RUN/manifest.json"));
+  }
 }
 
 }  // namespace stegnav::eval

@@ -182,14 +182,14 @@ TEST_CASE("stegnav run: the full agent completes a subtask of each modality", "[
   const EpisodeRun run = run_with(agent::parse_ablation("full"), 50, &r);
   REQUIRE(run.subtasks.size() == 3);
   int successes = 0;
-  for (const SubtaskResult& s : run.subtasks) {
+  for (const results::SubtaskResult& s : run.subtasks) {
     INFO(s.failure_reason);
     CHECK_FALSE(s.crashed);
     CHECK(s.high_level_steps > 0);
     CHECK(s.vlm_calls > 0);
     CHECK(s.record.steps <= 500);
     successes += s.success;
-    if (!s.success) CHECK(s.error_category != ErrorCategory::none);
+    if (!s.success) CHECK(s.error_category != results::ErrorCategory::none);
   }
   CHECK(successes >= 1);
   // the trace records the ground-truth identity of chosen nodes (eval side)

@@ -47,7 +47,7 @@ std::vector<std::string> lines_without_clock(const std::string& path);
 using SubtaskKey = std::tuple<std::string, std::string, int>;
 SubtaskKey subtask_key(const nlohmann::json& line);
 // A run summary without its clock fields, wall_seconds and timing (as
-// eval::comparable_summary() does).
+// results::comparable_summary() does).
 nlohmann::json summary_without_clock(nlohmann::json summary);
 // run_dir/summary.json, read, without its clock fields.
 nlohmann::json comparable_summary(const std::string& run_dir);

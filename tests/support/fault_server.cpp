@@ -8,7 +8,7 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
-#include "stegnav/vlm/base64.hpp"
+#include "stegnav/core/base64.hpp"
 #include "stegnav/vlm/client.hpp"
 #include "stegnav/vlm/message.hpp"
 #include "stegnav/vlm/offline_reasoner.hpp"
@@ -83,7 +83,7 @@ std::vector<vlm::Message> messages_of(const nlohmann::json& body) {
               url.compare(comma - 7, 7, ";base64") != 0) {
             throw Error("image_url is not a base64 data URL");
           }
-          const std::vector<std::uint8_t> bytes = vlm::base64_decode(std::string_view(url).substr(comma + 1));
+          const std::vector<std::uint8_t> bytes = base64_decode(std::string_view(url).substr(comma + 1));
           message.parts.push_back(vlm::image_part(decode_rgb_image(bytes.data(), bytes.size(), "image_url")));
         } else {
           throw Error(cat("unknown content part type ", type));

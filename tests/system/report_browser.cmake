@@ -14,7 +14,7 @@ if(STEGNAV_REPORT_PYTHON3)
   add_test(NAME "${stegnav_report_browser_test}"
            COMMAND ${STEGNAV_REPORT_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/report_browser_test.py
                    --stegnav $<TARGET_FILE:stegnav> --source-dir ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties("${stegnav_report_browser_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties("${stegnav_report_browser_test}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS system)
 else()
   message(STATUS "python3 not found: the report's browser test is not added")
 endif()

@@ -7,4 +7,4 @@
 add_test(NAME "system: slurm one-node cluster runs a two-shard array and merge equal to one eval"
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/slurm_cluster_test.sh $<TARGET_FILE:stegnav> ${PROJECT_SOURCE_DIR})
 set_tests_properties("system: slurm one-node cluster runs a two-shard array and merge equal to one eval"
-                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 RESOURCE_LOCK slurm_cluster)
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 RESOURCE_LOCK slurm_cluster LABELS system)

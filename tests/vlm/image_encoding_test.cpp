@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "stegnav/core/image_io.hpp"
-#include "stegnav/vlm/base64.hpp"
+#include "stegnav/core/base64.hpp"
 #include "stegnav/vlm/image_encoding.hpp"
 #include "sample_requests.hpp"
 

@@ -90,13 +90,6 @@ TEST_CASE("a nested vlm section names its path", "[vlm][config]") {
                     "run.json: vlm: cache_mode = record: needs a cache_dir");
 }
 
-TEST_CASE("config files are read strictly", "[vlm][config]") {
-  stegnav::test::TempDir dir;
-  std::ofstream(dir.path("vlm.json")) << R"({"backend": "openai", "model": "gpt-5.4"})";
-  CHECK(read_vlm_config_file(dir.path("vlm.json")).model == "gpt-5.4");
-  CHECK_THROWS_WITH(read_vlm_config_file(dir.path("missing.json")), Catch::Contains("cannot open file"));
-}
-
 TEST_CASE("the offline section is read strictly", "[vlm][config]") {
   const VlmConfig defaults = read("{}");
   CHECK(defaults.offline.seed == 0);

@@ -34,7 +34,9 @@ Ablation parse_ablation(const std::string& name);
 const char* const kAblationNames[] = {"none", "sg", "sg+qig", "sg+qig+ofg", "full"};
 
 struct StegnavConfig {
+  // data files; a relative path is under the data root (core/data_paths.hpp)
   std::string prompts_dir = "configs/prompts";  // the five template files
+  std::string room_priors_path = "configs/priors/room_categories.json";  // which rooms hold which categories
   Ablation ablation;                            // default: full
   // perception: seven RGB-D views a high-level step
   int views_per_step = 7;           // the current heading and six more, >= 1
@@ -81,6 +83,47 @@ struct StegnavConfig {
 
   // Throws stegnav::Error naming `where` and the bad field.
   void validate(const std::string& where) const;
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->field("prompts_dir", &prompts_dir);
+    a->field("room_priors_path", &room_priors_path);
+    a->field("views_per_step", &views_per_step);
+    a->field("view_spacing_deg", &view_spacing_deg);
+    a->field("min_budget", &min_budget);
+    a->field("budget_sqrt_factor", &budget_sqrt_factor);
+    a->field("min_node_observations", &min_node_observations);
+    a->field("prefilter_max_nodes", &prefilter_max_nodes);
+    a->field("grounding_max_candidates", &grounding_max_candidates);
+    a->field("query_edges", &query_edges);
+    a->field("rerank_min_gain", &rerank_min_gain);
+    a->field("max_frontier_anchors", &max_frontier_anchors);
+    a->field("anchor_radius_m", &anchor_radius_m);
+    a->field("visited_radius_m", &visited_radius_m);
+    a->field("short_term_window", &short_term_window);
+    a->field("long_term_window", &long_term_window);
+    a->field("verify_distance_m", &verify_distance_m);
+    a->field("accept_similarity", &accept_similarity);
+    a->field("reject_similarity", &reject_similarity);
+    a->field("association_radius_m", &association_radius_m);
+    a->field("object_horizon_m", &object_horizon_m);
+    a->field("frontier_horizon_m", &frontier_horizon_m);
+    a->field("object_commit_segments", &object_commit_segments);
+    a->field("arrive_distance_m", &arrive_distance_m);
+    a->field("goal_projection_max_m", &goal_projection_max_m);
+    a->field("verify_last_steps", &verify_last_steps);
+    a->field("verify_max_images", &verify_max_images);
+    a->field("heading_tolerance_deg", &heading_tolerance_deg);
+    a->field("max_evidence_views", &max_evidence_views);
+    a->field("max_relation_images", &max_relation_images);
+    a->section("occupancy", &occupancy);
+    a->section("planner", &planner);
+    a->section("frontiers", &frontiers);
+    a->section("scene_graph", &scene_graph);
+    a->field_as(
+        "ablation", &ablation, [](const Ablation& v) { return v.name(); },
+        [](const std::string& name) { return parse_ablation(name); });
+  }
 };
 
 // B = max(min_budget, floor(budget_sqrt_factor * sqrt(A))), A the horizontal

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "stegnav/agent/query.hpp"
+#include "stegnav/core/query.hpp"
 #include "stegnav/core/geometry.hpp"
 #include "stegnav/mapping/scene_graph.hpp"
 #include "stegnav/perception/appearance.hpp"

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stegnav/agent/embodiment.hpp"
-#include "stegnav/agent/query.hpp"
+#include "stegnav/core/query.hpp"
 
 namespace stegnav::agent {
 

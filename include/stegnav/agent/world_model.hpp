@@ -50,7 +50,6 @@ class WorldModel {
   const mapping::RoomMap& rooms() const { return rooms_; }
   const std::deque<StepViews>& recent_steps() const { return recent_steps_; }
   float floor_y_m() const { return floor_y_m_; }
-  bool has_plan() const { return planner_ != nullptr; }
 
   // The bird's-eye picture of this map (mapping/map_picture.hpp).
   RgbImage picture(const std::vector<Vec3f>& trajectory_m, const std::optional<Vec3f>& target_m,

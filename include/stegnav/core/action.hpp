@@ -16,7 +16,5 @@ enum class Action {
 };
 
 std::string_view to_string(Action action);
-// Throws stegnav::Error for an unknown name.
-Action parse_action(std::string_view name);
 
 }  // namespace stegnav

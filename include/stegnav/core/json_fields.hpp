@@ -64,6 +64,15 @@ class JsonFields {
     }
   }
 
+  // Reads `key`, which must be present: throws "<file>: <key>: missing" otherwise.
+  template <typename T>
+  T required(const char* key) {
+    if (!has(key)) throw Error(cat(where(key), ": missing"));
+    T value{};
+    read(key, &value);
+    return value;
+  }
+
   bool has(const char* key) const { return object_.contains(key); }
   // The nested object `key` (an empty object when absent).
   JsonFields object(const char* key);

@@ -13,10 +13,6 @@ LogLevel log_level();
 void log_message(LogLevel level, const std::string& message);
 
 template <typename... Parts>
-void log_info(const Parts&... parts) {
-  if (log_level() <= LogLevel::info) log_message(LogLevel::info, cat(parts...));
-}
-template <typename... Parts>
 void log_warn(const Parts&... parts) {
   if (log_level() <= LogLevel::warn) log_message(LogLevel::warn, cat(parts...));
 }

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "stegnav/eval/eval_config.hpp"
-#include "stegnav/eval/manifest.hpp"
-#include "stegnav/eval/run_summary.hpp"
+#include "stegnav/results/manifest.hpp"
+#include "stegnav/results/run_summary.hpp"
 
 namespace stegnav::eval {
 
@@ -17,7 +17,7 @@ struct EvalOptions {
   std::string scenes_dir;
   std::string episodes_dir;
   std::string out_dir;
-  ShardSpec shard;                       // i/N: every N-th episode from the i-th
+  results::ShardSpec shard;                       // i/N: every N-th episode from the i-th
   bool resume = false;
   bool first_episode_per_scene = false;  // the paper's ablation protocol
   int max_episodes = 0;                  // 0 = all (after the shard and first-episode filters)
@@ -30,6 +30,6 @@ struct EvalOptions {
 // input of the whole run (missing folders, a config error, an incompatible
 // manifest on resume) throws stegnav::Error; an episode that throws is
 // recorded as crashed and the run goes on.
-RunSummary run_evaluation(const EvalOptions& options);
+results::RunSummary run_evaluation(const EvalOptions& options);
 
 }  // namespace stegnav::eval

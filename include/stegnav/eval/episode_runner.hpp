@@ -13,7 +13,7 @@
 #include "stegnav/dataset/goat_episode.hpp"
 #include "stegnav/dataset/metrics.hpp"
 #include "stegnav/eval/sim_embodiment.hpp"
-#include "stegnav/eval/subtask_result.hpp"
+#include "stegnav/results/subtask_result.hpp"
 #include "stegnav/perception/simulated_detector_config.hpp"
 #include "stegnav/sim/nav_grid.hpp"
 #include "stegnav/sim/simulator.hpp"
@@ -53,7 +53,7 @@ struct EpisodeInput {
 };
 
 struct EpisodeRun {
-  std::vector<SubtaskResult> subtasks;
+  std::vector<results::SubtaskResult> subtasks;
   nlohmann::json trace;  // per subtask: decisions (prompts, replies, goals, paths)
   std::vector<RgbImage> maps;  // per subtask: the agent's bird's-eye map at its end (may be empty)
 };
@@ -68,7 +68,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
 Camera image_goal_camera(const dataset::ImageGoal& goal);
 
 // The agent's query for subtask `task` (reads an image goal's PNG).
-agent::Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
+Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
                         const std::string& episode_dir);
 
 }  // namespace stegnav::eval

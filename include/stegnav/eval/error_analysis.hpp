@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "stegnav/core/geometry.hpp"
-#include "stegnav/eval/subtask_result.hpp"
+#include "stegnav/results/subtask_result.hpp"
 
 namespace stegnav::eval {
 
@@ -49,7 +49,7 @@ struct FailureEvidence {
 };
 
 struct FailureCause {
-  ErrorCategory category = ErrorCategory::none;
+  results::ErrorCategory category = results::ErrorCategory::none;
   std::string reason;  // one line
 };
 

@@ -32,13 +32,17 @@ struct EvalConfig {
   int threads = 1;                 // episodes in parallel (one simulator each)
 
   EvalConfig();
+  // The field list, as a profile file spells it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a);
 };
 
 // Reads a profile over the paper defaults; unknown fields are errors naming
 // the file and field.
 EvalConfig read_eval_config_file(const std::string& path);
 EvalConfig read_eval_config(const nlohmann::json& json, const std::string& source);
-// Everything, as written into manifest.json (no secrets: the API key is never part of it).
+// Every field of every section, as written into manifest.json and compared
+// by --resume (no secrets: the API key is never part of it).
 nlohmann::json to_json(const EvalConfig& config);
 
 }  // namespace stegnav::eval

@@ -24,7 +24,7 @@ class OracleAgent : public agent::NavigationAgent {
     simulator_ = simulator;
     goals_m_ = std::move(goals_m);
   }
-  agent::SubtaskOutcome run_subtask(const agent::Query& query, agent::Embodiment& body) override;
+  agent::SubtaskOutcome run_subtask(const Query& query, agent::Embodiment& body) override;
 
  private:
   double stop_distance_m_;

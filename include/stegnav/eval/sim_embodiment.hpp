@@ -21,6 +21,13 @@ struct EmbodimentConfig {
   int max_actions = 500;          // actions a subtask may spend (the protocol's budget), >= 1
   int min_visible_pixels = 150;   // an instance counts as seen from this many pixels on
   double seen_max_depth_m = 3.0;  // ... whose median depth is at most this (in metres)
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->field("max_actions", &max_actions);
+    a->field("min_visible_pixels", &min_visible_pixels);
+    a->field("seen_max_depth_m", &seen_max_depth_m);
+  }
 };
 
 class SimEmbodiment : public agent::Embodiment {
@@ -52,7 +59,6 @@ class SimEmbodiment : public agent::Embodiment {
   const std::set<std::uint32_t>& seen_this_episode() const { return seen_episode_; }
 
  private:
-  Observation observe_current(bool full);
   View make_view(const Camera& camera, const sim::Frame& frame, std::uint32_t view_index);
   void record_seen(const sim::Frame& frame);
 

@@ -22,6 +22,15 @@ struct BackProjectionConfig {
   float box_quantile = 0.02f;
   // Throws stegnav::Error naming `where` and the bad field.
   void validate(const std::string& where) const;
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->field("stride_px", &stride_px);
+    a->field("min_depth_m", &min_depth_m);
+    a->field("max_depth_m", &max_depth_m);
+    a->field("depth_window_m", &depth_window_m);
+    a->field("box_quantile", &box_quantile);
+  }
 };
 
 // The world point of frame pixel (x_px, y_px) at z-depth depth_m.

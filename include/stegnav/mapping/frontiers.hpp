@@ -53,6 +53,15 @@ struct FrontierConfig {
   double id_match_distance_m = 1.0;
   // Throws stegnav::Error naming `where` and the field.
   void validate(const std::string& where) const;
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->field("min_cells", &min_cells);
+    a->field("max_span_deg", &max_span_deg);
+    a->field("gain_dilation_m", &gain_dilation_m);
+    a->field("approach_radius_m", &approach_radius_m);
+    a->field("id_match_distance_m", &id_match_distance_m);
+  }
 };
 
 // Reads the fields of `fields` over the defaults; unknown keys are errors.

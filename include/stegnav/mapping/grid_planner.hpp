@@ -35,6 +35,14 @@ struct GridPlannerConfig {
   double start_search_radius_m = 0.5;
   // Throws stegnav::Error naming `where` and the field.
   void validate(const std::string& where) const;
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->field("agent_radius_m", &agent_radius_m);
+    a->field("unexplored_traversable", &unexplored_traversable);
+    a->field("unexplored_cost_factor", &unexplored_cost_factor);
+    a->field("start_search_radius_m", &start_search_radius_m);
+  }
 };
 
 // Reads the fields of `fields` over the defaults; unknown keys are errors.
@@ -77,9 +85,6 @@ class GridPlanner {
   std::optional<CellIndex> nearest_reachable_cell(const Vec2f& point_xz_m,
                                                   double max_distance_m = std::numeric_limits<double>::infinity()) const;
 
-  // Per cell (OccupancyGrid2D::index order): 1 = traversable / reachable
-  // from the start (the agent-connected island).
-  const std::vector<std::uint8_t>& traversable_mask() const { return traversable_; }
   std::vector<std::uint8_t> island_mask() const;
 
   // True when every cell the segment a -> b crosses is traversable and, with

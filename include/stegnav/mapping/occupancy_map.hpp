@@ -48,6 +48,18 @@ struct OccupancyMapConfig {
   double miss_probability = 0.4;  // OctoMap sensor model: occupancy after a miss, in (0, 0.5)
   // Throws stegnav::Error naming `where` and the field.
   void validate(const std::string& where) const;
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->field("resolution_m", &resolution_m);
+    a->field("max_range_m", &max_range_m);
+    a->field("pixel_stride", &pixel_stride);
+    a->field("min_obstacle_height_m", &min_obstacle_height_m);
+    a->field("agent_height_m", &agent_height_m);
+    a->field("grid_margin_cells", &grid_margin_cells);
+    a->field("hit_probability", &hit_probability);
+    a->field("miss_probability", &miss_probability);
+  }
 };
 
 // Reads the fields of `fields` over the defaults; unknown keys are errors.

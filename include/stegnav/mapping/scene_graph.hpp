@@ -69,11 +69,28 @@ struct SceneGraphConfig {
   float crop_padding = 0.1f;       // the best crop's box grows by this share of its size a side, [0, 1]
   // Throws stegnav::Error naming `where` and the bad field.
   void validate(const std::string& where) const;
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->section("projection", &projection);
+    a->field("min_confidence", &min_confidence);
+    a->field("min_points", &min_points);
+    a->field("association_radius_m", &association_radius_m);
+    a->field("box_margin_m", &box_margin_m);
+    a->field("min_overlap", &min_overlap);
+    a->field("appearance_weight", &appearance_weight);
+    a->field("min_score", &min_score);
+    a->field("cross_category_min_iou", &cross_category_min_iou);
+    a->field("merge_every_steps", &merge_every_steps);
+    a->field("merge_min_overlap", &merge_min_overlap);
+    a->field("merge_min_similarity", &merge_min_similarity);
+    a->field("edge_radius_m", &edge_radius_m);
+    a->field("crop_padding", &crop_padding);
+  }
 };
 
 // Strict readers (unknown fields are errors naming the file and field).
 SceneGraphConfig read_scene_graph_config(JsonFields fields);
-SceneGraphConfig read_scene_graph_config_file(const std::string& path);
 
 // What one detection contributes, after lifting (internal to integrate(),
 // public for tests and tools).

@@ -41,7 +41,6 @@ struct OnnxDetectorConfig {
 // Reads the fields of `fields` over the defaults; unknown keys are errors.
 // class_names_file is read here, so the returned config has class_names.
 OnnxDetectorConfig read_onnx_detector_config(JsonFields fields);
-OnnxDetectorConfig read_onnx_detector_config_file(const std::string& path);
 
 class OnnxDetector : public Detector {
  public:

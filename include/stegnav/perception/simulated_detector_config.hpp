@@ -9,6 +9,10 @@
 
 namespace stegnav::perception {
 
+// Reads "confusions": {"<true>": {"<reported>": probability, ...}, ...} from
+// `parent` when present: a given table replaces *table whole.
+void read_confusion_table(JsonFields* parent, std::map<std::string, std::map<std::string, double>>* table);
+
 struct SimulatedDetectorConfig {
   // detection probability of a visible instance:
   //   p = (1 - miss_rate) * sigmoid(area_slope * ln(area_px / area_half_px)
@@ -41,10 +45,35 @@ struct SimulatedDetectorConfig {
   static std::map<std::string, std::map<std::string, double>> default_confusions();
   // Throws stegnav::Error naming `where` and the field.
   void validate(const std::string& where) const;
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->field("miss_rate", &miss_rate);
+    a->field("area_half_px", &area_half_px);
+    a->field("area_slope", &area_slope);
+    a->field("depth_ref_m", &depth_ref_m);
+    a->field("depth_slope_per_m", &depth_slope_per_m);
+    a->field("min_area_px", &min_area_px);
+    a->field("erode_px", &erode_px);
+    a->field("confidence_base", &confidence_base);
+    a->field("confidence_gain", &confidence_gain);
+    a->field("confidence_sd", &confidence_sd);
+    a->field("confused_confidence_scale", &confused_confidence_scale);
+    a->field("false_positives_per_view", &false_positives_per_view);
+    a->field("false_positive_min_size", &false_positive_min_size);
+    a->field("false_positive_max_size", &false_positive_max_size);
+    a->field("false_positive_confidence_min", &false_positive_confidence_min);
+    a->field("false_positive_confidence_max", &false_positive_confidence_max);
+    a->field("structural_categories", &structural_categories);
+    if constexpr (Archive::kReading) {
+      read_confusion_table(&a->fields(), &confusions);
+    } else {
+      a->field("confusions", &confusions);
+    }
+  }
 };
 
 // Reads the fields of `fields` over the defaults; unknown keys are errors.
 SimulatedDetectorConfig read_simulated_detector_config(JsonFields fields);
-SimulatedDetectorConfig read_simulated_detector_config_file(const std::string& path);
 
 }  // namespace stegnav::perception

@@ -27,7 +27,7 @@ struct GeneratorConfig {
   int max_attempts = 20;                 // layouts tried per house before giving up, in [1, 1000]
   CatalogSource catalog = CatalogSource::primitives;  // which furniture catalogs (see make_generator_catalog)
   std::string assets_dir = "assets";     // where scripts/fetch-assets.sh put the Sweet Home 3D files
-  std::string category_rules = "configs/catalog_categories.json";  // SH3D name -> category rules
+  std::string category_rules = "configs/catalog_categories.json";  // SH3D name -> category rules (under the data root when relative)
   HouseValidationConfig validation;      // agent size, view and overlap checks
   // Throws stegnav::Error naming the bad field.
   void validate() const;

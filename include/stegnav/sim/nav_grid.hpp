@@ -28,6 +28,15 @@ struct NavGridConfig {
   double max_slope_deg = 30.0;   // steepest walkable floor (in degrees), in [0, 90)
   // Throws stegnav::Error naming the bad field, e.g. "nav.cell_size_m = 0: must be in (0, 1]".
   void validate() const;
+  // The field list: read, written and compared through it (core/config_fields.hpp).
+  template <typename Archive>
+  void serialize(Archive* a) {
+    a->field("cell_size_m", &cell_size_m);
+    a->field("agent_radius_m", &agent_radius_m);
+    a->field("agent_height_m", &agent_height_m);
+    a->field("max_climb_m", &max_climb_m);
+    a->field("max_slope_deg", &max_slope_deg);
+  }
 };
 
 using NavNodeId = std::int32_t;

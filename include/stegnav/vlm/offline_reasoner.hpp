@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stegnav/core/config_fields.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/core/room_priors.hpp"
 #include "stegnav/vlm/backend.hpp"
@@ -92,6 +93,9 @@ struct OfflineReasonerConfig {
   void validate(const std::string& where) const;
   // Every field, for the backend identity (cache key).
   nlohmann::json to_json() const;
+  // The field list (core/config_fields.hpp), in offline_config.cpp.
+  void serialize(ConfigReader* a);
+  void serialize(ConfigWriter* a);
 };
 
 // Reads the fields of `fields` (e.g. the "offline" section of the vlm config)

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "stegnav/core/config_fields.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/vlm/accounting.hpp"
 #include "stegnav/vlm/image_encoding.hpp"
@@ -36,13 +37,14 @@ struct VlmConfig {
 
   // Throws stegnav::Error naming the bad field, prefixed by `where`.
   void validate(const std::string& where) const;
+  // The field list (core/config_fields.hpp), in vlm_config.cpp.
+  void serialize(ConfigReader* a);
+  void serialize(ConfigWriter* a);
 };
 
 // Reads the fields of `fields` (e.g. JsonFields(file, "run.json").object("vlm"))
 // over the defaults, validates, and rejects unknown keys.
 VlmConfig read_vlm_config(JsonFields fields);
-// A file whose top level is the VLM section.
-VlmConfig read_vlm_config_file(const std::string& path);
 
 struct VlmOverrides {
   std::optional<std::string> vlm;       // --vlm offline|openai|replay

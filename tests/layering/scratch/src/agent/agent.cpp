@@ -1,0 +1,1 @@
+int agent_step() { return 1; }

@@ -1,0 +1,1 @@
+int core_step() { return 1; }

@@ -1,0 +1,1 @@
+int dataset_step() { return 1; }

@@ -1,0 +1,1 @@
+int mapping_step() { return 1; }

@@ -1,0 +1,1 @@
+int results_step() { return 1; }

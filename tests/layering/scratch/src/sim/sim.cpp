@@ -1,0 +1,2 @@
+#include "stegnav/core/core.hpp"
+int sim_step() { return 1; }
