@@ -111,6 +111,24 @@ target_link_libraries(stegnav PRIVATE stegnav_eval stegnav_results stegnav_agent
                                       stegnav_perception stegnav_dataset stegnav_scene stegnav_sim stegnav_core
                               OpenCV::imgproc OpenCV::core)
 
+# Precompiled headers: Eigen, nlohmann-json and the standard library are in
+# nearly every translation unit (Eigen alone is ~120k preprocessed lines), so
+# one precompiled header, built once with stegnav_core's flags, serves every
+# stage and the binary (and one with Catch2 added serves the tests).
+option(STEGNAV_PCH "Precompile the heavy third-party headers" ON)
+set(STEGNAV_PCH_HEADERS <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>
+    <algorithm> <array> <cmath> <cstdint> <functional> <map> <memory> <optional> <set> <sstream>
+    <string> <string_view> <unordered_map> <utility> <vector>)
+if(STEGNAV_PCH)
+  target_precompile_headers(stegnav_core PRIVATE ${STEGNAV_PCH_HEADERS})
+  foreach(stage scene sim dataset perception mapping vlm agent results eval)
+    target_precompile_headers(stegnav_${stage} REUSE_FROM stegnav_core)
+  endforeach()
+  target_precompile_headers(stegnav REUSE_FROM stegnav_core)
+  # the two sources with definitions of their own compile without it
+  set_source_files_properties(src/core/version.cpp src/core/data_paths.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
+
 # the layering, enforced: forbidden links stop the configure (FATAL_ERROR)
 include(cmake/Layering.cmake)
 stegnav_check_layering(${CMAKE_CURRENT_SOURCE_DIR})
@@ -124,8 +142,17 @@ if(STEGNAV_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
   include(Catch)
-  add_library(stegnav_test_main STATIC tests/test_main.cpp)
-  target_link_libraries(stegnav_test_main PUBLIC Catch2::Catch2)
+  add_library(stegnav_test_main STATIC tests/test_main.cpp tests/test_pch.cpp)
+  target_link_libraries(stegnav_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen nlohmann_json::nlohmann_json)
+  # the definitions the tests see, here too, so the tests' precompiled header matches them
+  target_compile_definitions(stegnav_test_main PUBLIC
+    STEGNAV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    STEGNAV_BINARY="$<TARGET_FILE:stegnav>")
+  if(STEGNAV_PCH)
+    target_precompile_headers(stegnav_test_main PRIVATE ${STEGNAV_PCH_HEADERS} <catch2/catch.hpp>)
+    # CATCH_CONFIG_MAIN must come before catch.hpp
+    set_source_files_properties(tests/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  endif()
   file(GLOB_RECURSE support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
   add_library(stegnav_test_support STATIC ${support_sources})
   target_include_directories(stegnav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
@@ -147,21 +174,41 @@ if(STEGNAV_BUILD_TESTS)
       return()
     endif()
     set(label unit)
+    set(extra "")
     if(stage STREQUAL "cli")
+      # the CLI tests copy one tiny split made once (tests/cli/make_shared_split.cmake)
       set(label cli)
+      set(extra FIXTURES_REQUIRED stegnav_tiny_split ENVIRONMENT STEGNAV_TEST_SPLIT=${CMAKE_CURRENT_BINARY_DIR}/test-split)
     endif()
     add_executable(test_${stage} ${sources})
     target_link_libraries(test_${stage} PRIVATE stegnav_test_main stegnav_test_support ${ARGN})
-    if(STEGNAV_TESTS_PER_EXECUTABLE)
-      add_test(NAME "${stage}: every case" COMMAND test_${stage} --durations no
+    if(STEGNAV_PCH)
+      target_precompile_headers(test_${stage} REUSE_FROM stegnav_test_main)
+    endif()
+    if(STEGNAV_TESTS_PER_EXECUTABLE AND stage STREQUAL "cli")
+      # the CLI cases run the instrumented binary for seconds each: one process
+      # a test file (Catch's file-name tags), so both cores share them
+      foreach(source IN LISTS sources)
+        get_filename_component(file ${source} NAME_WE)
+        add_test(NAME "${stage}: every case of ${file}" COMMAND test_${stage} -# "[#${file}]"
+                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+        set_tests_properties("${stage}: every case of ${file}" PROPERTIES LABELS ${label} TIMEOUT 3600 ${extra})
+      endforeach()
+    elseif(STEGNAV_TESTS_PER_EXECUTABLE)
+      add_test(NAME "${stage}: every case" COMMAND test_${stage}
                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties("${stage}: every case" PROPERTIES LABELS ${label} TIMEOUT 3600)
+      set_tests_properties("${stage}: every case" PROPERTIES LABELS ${label} TIMEOUT 3600 ${extra})
     else()
       catch_discover_tests(test_${stage} TEST_PREFIX "${stage}: "
                            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                           PROPERTIES TIMEOUT 600 LABELS ${label})
+                           PROPERTIES TIMEOUT 600 LABELS ${label} ${extra})
     endif()
   endfunction()
+  add_test(NAME "cli: the shared tiny split is generated"
+           COMMAND ${CMAKE_COMMAND} -DSTEGNAV=$<TARGET_FILE:stegnav> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/test-split
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/make_shared_split.cmake)
+  set_tests_properties("cli: the shared tiny split is generated" PROPERTIES FIXTURES_SETUP stegnav_tiny_split
+                       LABELS cli TIMEOUT 600)
   stegnav_stage_tests(core stegnav_core)
   stegnav_stage_tests(scene stegnav_scene)
   stegnav_stage_tests(sim stegnav_sim)
@@ -186,8 +233,10 @@ if(STEGNAV_BUILD_TESTS)
   endif()
 endif()
 
-# Benchmark helpers (the figures themselves are in benchmarks/README.md).
-if(STEGNAV_BUILD_TESTS)
+# Benchmark helpers (the figures themselves are in benchmarks/README.md);
+# CI builds without them (scripts/test.sh, scripts/lib/instrumented_build.sh).
+option(STEGNAV_BENCHMARKS "Build the benchmark helpers of benchmarks/" ON)
+if(STEGNAV_BUILD_TESTS AND STEGNAV_BENCHMARKS)
   add_executable(write_bench_scene benchmarks/write_bench_scene.cpp)
   target_link_libraries(write_bench_scene PRIVATE stegnav_test_support)
   add_executable(mapping_occupancy_bench benchmarks/mapping_occupancy_bench.cpp)

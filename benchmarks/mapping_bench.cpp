@@ -26,6 +26,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/room_priors.hpp"
 #include "stegnav/mapping/frontiers.hpp"

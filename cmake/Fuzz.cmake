@@ -1,7 +1,10 @@
 # libFuzzer targets, one per parser of outside input (docs/hardening.md):
-#   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DSTEGNAV_FUZZ=ON
+#   cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=clang++ -DSTEGNAV_FUZZ=ON
 # builds fuzz_<what> from tests/fuzz/fuzz_<what>.cpp; the seed corpora are in
-# tests/fuzz/corpus/<what>/ (scripts/fuzz.sh builds and runs them all).
+# tests/fuzz/corpus/<what>/ (scripts/fuzz.sh builds and runs them all, in the
+# instrumented build scripts/sanitize.sh runs the test suite in: the
+# libraries' coverage instrumentation costs the tests little, and the code is
+# compiled once for both).
 option(STEGNAV_FUZZ "Build the libFuzzer targets (clang only; instruments every stegnav library)" OFF)
 if(NOT STEGNAV_FUZZ)
   return()

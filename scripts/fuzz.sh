@@ -1,38 +1,34 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (cmake -DSTEGNAV_FUZZ=ON, clang, ASan+UBSan)
-# into build-fuzz/ and runs each on its seed corpus tests/fuzz/corpus/<what>/.
+# Builds the libFuzzer targets in the instrumented build build-asan/ (clang,
+# ASan+UBSan, STEGNAV_FUZZ=ON: scripts/lib/instrumented_build.sh, the build
+# scripts/sanitize.sh runs the suite in; after it, nothing is rebuilt) and
+# runs each on its seed corpus tests/fuzz/corpus/<what>/.
 #   scripts/fuzz.sh [what ...]    default: every target (fuzz_<what>)
 #   FUZZ_SECONDS=N                time per target (default 20: CI's short run)
 #   FUZZ_RUNS=N                   executions per target instead of a time
 #   JOBS=N                        build jobs (default 2)
-#   FUZZ_OPT="..."                optimisation and debug flags (default "-O2 -g",
-#                                 RelWithDebInfo's; .ci/run passes "-O1 -g1")
-# Inputs found to add coverage go to build-fuzz/corpus/<what>/ (the seeds in
+#   SANITIZE_OPT="..."            optimisation and debug flags (default "-O1 -g1")
+# Inputs found to add coverage go to build-asan/corpus/<what>/ (the seeds in
 # the source tree stay as they are). A crash, leak, timeout or sanitizer
-# report leaves its input in build-fuzz/artifacts/<what>/ and fails the script.
+# report leaves its input in build-asan/artifacts/<what>/ and fails the script.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="$root/build-fuzz"
-jobs="${JOBS:-2}"
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(goat_episode objectnav_episode semantic_txt properties vlm_replies openai_response config)
 fi
 "$root/scripts/deps.sh" fuzz
-
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${FUZZ_OPT:--O2 -g} -DNDEBUG" \
-  -DSTEGNAV_FUZZ=ON -DSTEGNAV_BUILD_TESTS=OFF "${launcher[@]}" >/dev/null
-cmake --build "$build" -j "$jobs" --target "${targets[@]/#/fuzz_}"
+# shellcheck source=lib/instrumented_build.sh
+source "$root/scripts/lib/instrumented_build.sh"
+build="$instrumented_dir"
+instrumented_build --target "${targets[@]/#/fuzz_}"
 
 if [ -n "${FUZZ_RUNS:-}" ]; then
   limit=(-runs="$FUZZ_RUNS")
 else
   limit=(-max_total_time="${FUZZ_SECONDS:-20}")
 fi
-export ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+instrumented_env
 status=0
 for what in "${targets[@]}"; do
   mkdir -p "$build/corpus/$what" "$build/artifacts/$what"

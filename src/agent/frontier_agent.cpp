@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/agent/view_geometry.hpp"
 #include "stegnav/core/error.hpp"
 

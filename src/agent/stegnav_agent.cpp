@@ -1,5 +1,7 @@
 // The loop of the STEGNav policy (paper Algorithms 1 and 2).
 #include "stegnav/agent/stegnav_agent.hpp"
+#include <nlohmann/json.hpp>
+
 #include "stegnav/agent/view_geometry.hpp"
 
 #include <algorithm>

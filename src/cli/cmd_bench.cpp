@@ -4,6 +4,8 @@
 #include <ctime>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "args.hpp"
 #include "commands.hpp"
 #include "stegnav/core/json_fields.hpp"

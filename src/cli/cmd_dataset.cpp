@@ -1,6 +1,8 @@
 // stegnav dataset stats: what an episode split (or one file) holds.
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "args.hpp"
 #include "commands.hpp"
 #include "stegnav/core/error.hpp"

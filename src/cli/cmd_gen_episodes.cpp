@@ -1,6 +1,8 @@
 // stegnav gen-episodes: GOAT-Bench or ObjectNav episodes for generated scenes.
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "args.hpp"
 #include "commands.hpp"
 #include "stegnav/core/error.hpp"

@@ -1,6 +1,8 @@
 // stegnav merge: shard run folders into one run folder.
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "args.hpp"
 #include "commands.hpp"
 #include "stegnav/core/error.hpp"

@@ -1,6 +1,8 @@
 // stegnav tables: the paper's tables and figures from run folders.
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "args.hpp"
 #include "commands.hpp"
 #include "stegnav/core/error.hpp"

@@ -1,6 +1,7 @@
 #include "stegnav/core/config_fields.hpp"
 
 #include <set>
+#include <nlohmann/json.hpp>
 
 namespace stegnav {
 

@@ -1,5 +1,7 @@
 #include "stegnav/core/json_fields.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/atomic_file.hpp"
 
 #include <fstream>

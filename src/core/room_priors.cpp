@@ -1,4 +1,5 @@
 #include "stegnav/core/room_priors.hpp"
+#include <nlohmann/json.hpp>
 
 namespace stegnav {
 

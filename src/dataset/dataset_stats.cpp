@@ -4,6 +4,8 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/split_layout.hpp"

@@ -1,6 +1,8 @@
 // Reading GOAT-Bench episode files: strict on what is used, tolerant of the rest.
 #include "stegnav/dataset/goat_io.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "json_node.hpp"
 #include "stegnav/dataset/text_file.hpp"
 

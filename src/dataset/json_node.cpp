@@ -1,3 +1,5 @@
+#include <nlohmann/json.hpp>
+
 #include "json_node.hpp"
 
 #include <cmath>

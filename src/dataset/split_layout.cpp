@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::dataset {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/atomic_file.hpp"
 #include "stegnav/core/error.hpp"
 

@@ -10,6 +10,8 @@
 #include <set>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/agent/frontier_agent.hpp"
 #include "stegnav/agent/prompt_template.hpp"
 #include "stegnav/agent/stegnav_agent.hpp"

@@ -6,6 +6,8 @@
 #include <limits>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"

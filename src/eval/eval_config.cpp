@@ -1,5 +1,7 @@
 #include "stegnav/eval/eval_config.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/config_fields.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"

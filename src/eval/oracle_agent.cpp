@@ -1,5 +1,7 @@
 #include "stegnav/eval/oracle_agent.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::eval {

@@ -1,5 +1,7 @@
 #include "stegnav/perception/simulated_detector_config.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/config_fields.hpp"
 
 namespace stegnav::perception {

@@ -1,5 +1,7 @@
 #include "stegnav/results/episode_result.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"
 

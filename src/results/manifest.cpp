@@ -5,6 +5,8 @@
 #include <ctime>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/config_fields.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"

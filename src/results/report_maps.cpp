@@ -1,5 +1,7 @@
 #include "stegnav/results/report_maps.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/dataset/split_layout.hpp"

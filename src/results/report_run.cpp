@@ -4,6 +4,8 @@
 #include <optional>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/query.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"

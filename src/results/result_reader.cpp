@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::results {

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/results/run_summary.hpp"

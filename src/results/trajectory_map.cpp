@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/core/json_fields.hpp"

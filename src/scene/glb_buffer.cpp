@@ -1,3 +1,5 @@
+#include <nlohmann/json.hpp>
+
 #include "glb_buffer.hpp"
 
 #include <cstring>

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <future>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/scene/glb_writer.hpp"
 #include "stegnav/sim/semantic_txt.hpp"

@@ -2,6 +2,8 @@
 #include <array>
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/scene/scene_info.hpp"

@@ -1,6 +1,7 @@
 #include "stegnav/vlm/accounting.hpp"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 namespace stegnav::vlm {
 

@@ -2,6 +2,8 @@
 // (visit_fields), for reading, validating and the identity's JSON.
 #include "stegnav/vlm/offline_reasoner.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/config_fields.hpp"
 
 namespace stegnav::vlm {

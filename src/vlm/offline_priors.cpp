@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/sha256.hpp"
 
 namespace stegnav::vlm {

@@ -1,5 +1,7 @@
 #include "stegnav/vlm/openai_wire.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 
 namespace stegnav::vlm {

@@ -1,5 +1,7 @@
 #include "stegnav/vlm/request_hash.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/sha256.hpp"
 

@@ -1,5 +1,7 @@
 #include "stegnav/vlm/vlm_config.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/config_fields.hpp"
 #include "stegnav/vlm/openai_wire.hpp"
 

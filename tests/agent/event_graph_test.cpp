@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/agent/agent_config.hpp"
 #include "stegnav/agent/event_graph.hpp"
 #include "stegnav/core/query.hpp"

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/json_fields.hpp"
 
 using namespace stegnav;

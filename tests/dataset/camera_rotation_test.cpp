@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"
 #include "stegnav/dataset/split_layout.hpp"

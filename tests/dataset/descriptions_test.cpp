@@ -1,6 +1,8 @@
 // Language goals: built from scene facts, and unique within their scene.
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "dataset/generated_scenes.hpp"
 #include "stegnav/dataset/descriptions.hpp"
 #include "stegnav/scene/scene_info.hpp"

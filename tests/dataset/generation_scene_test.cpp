@@ -3,6 +3,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/dataset/generation_scene.hpp"
 #include "stegnav/dataset/goat_generator.hpp"
 #include "stegnav/sim/scene_loader.hpp"

@@ -3,6 +3,8 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/text_file.hpp"

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "dataset/generated_scenes.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/dataset/goat_generator.hpp"

@@ -1,6 +1,8 @@
 // Reading the real GOAT-Bench files, and write -> read round trips.
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "dataset/reference_files.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/text_file.hpp"

@@ -3,6 +3,8 @@
 
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/metrics.hpp"
 

@@ -1,6 +1,8 @@
 // ObjectNav (HM3D) episodes: file round trip, generation on generated houses.
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "dataset/generated_scenes.hpp"
 #include "stegnav/dataset/objectnav_generator.hpp"
 #include "stegnav/dataset/oracle.hpp"
@@ -56,8 +58,10 @@ TEST_CASE("objectnav: generated episodes are balanced, their geodesic recorded, 
   for (const auto& [category, n] : counts) {
     low = std::min(low, n);
     high = std::max(high, n);
+    // a structured binding cannot be captured in C++17: capture a reference to it
+    const std::string& name = category;
     CHECK(std::find_if(kObjectNavCategories.begin(), kObjectNavCategories.end(),
-                       [&](const char* c) { return category == c; }) != kObjectNavCategories.end());
+                       [&name](const char* c) { return name == c; }) != kObjectNavCategories.end());
   }
   CHECK(high - low <= 1);
   sim::GeodesicPlanner planner(scene.grid());

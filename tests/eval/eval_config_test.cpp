@@ -3,6 +3,8 @@
 #include <functional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/config_fields.hpp"
 
 #include "stegnav/core/error.hpp"

@@ -7,6 +7,8 @@
 #include <memory>
 #include <mutex>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/agent/stegnav_agent.hpp"
 #include "stegnav/core/room_priors.hpp"
 #include "stegnav/dataset/goat_io.hpp"

@@ -1,6 +1,8 @@
 // The run configuration: a whole profile (eval::read_eval_config, which reads
 // the nested vlm, detector and agent sections) and a VLM file on its own
 // (vlm::read_vlm_config), on the same JSON value.
+#include <nlohmann/json.hpp>
+
 #include "fuzz/fuzz_support.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"

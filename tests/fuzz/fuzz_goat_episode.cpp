@@ -1,6 +1,8 @@
 // GOAT-Bench episode JSON (dataset::goat_from_json). A file that reads must
 // also write and read back (goat_to_json) with the same episodes, tasks and
 // goals: what the generator writes, the runner must be able to read.
+#include <nlohmann/json.hpp>
+
 #include "fuzz/fuzz_support.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/goat_io.hpp"

@@ -1,5 +1,7 @@
 // ObjectNav episode JSON (dataset::objectnav_from_json). A file that reads
 // must also write and read back with the same episodes and goals.
+#include <nlohmann/json.hpp>
+
 #include "fuzz/fuzz_support.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/objectnav_episode.hpp"

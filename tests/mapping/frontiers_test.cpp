@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <numeric>
+#include <nlohmann/json.hpp>
 
 namespace stegnav::mapping {
 namespace {

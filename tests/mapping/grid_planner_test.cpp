@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/nav_test_scenes.hpp"
 #include "stegnav/mapping/occupancy_map.hpp"
 #include "stegnav/sim/geodesic.hpp"

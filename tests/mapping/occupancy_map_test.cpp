@@ -13,6 +13,8 @@
 #include <set>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/scene/house_generator.hpp"
 #include "stegnav/sim/nav_grid.hpp"
 #include "stegnav/sim/renderer.hpp"

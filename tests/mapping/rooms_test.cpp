@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "mapping/synthetic_views.hpp"
 
 namespace stegnav::mapping {

@@ -9,6 +9,8 @@
 #include <map>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "mapping/rendered_views.hpp"
 #include "stegnav/mapping/rooms.hpp"
 #include "stegnav/mapping/scene_graph.hpp"

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "mapping/rendered_views.hpp"
 #include "mapping/synthetic_views.hpp"
 #include "support/mesh_builders.hpp"

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "perception/tiny_onnx.hpp"
 #include "support/temp_dir.hpp"
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "perception/tiny_onnx.hpp"
 #include "support/temp_dir.hpp"
 

@@ -1,6 +1,7 @@
 #include "stegnav/perception/simulated_detector_config.hpp"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 namespace stegnav::perception {
 namespace {

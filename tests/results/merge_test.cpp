@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "results/result_fixtures.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
 #include "results/result_fixtures.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "results/result_fixtures.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/results/result_store.hpp"

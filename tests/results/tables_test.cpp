@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <initializer_list>
 
+#include <nlohmann/json.hpp>
+
 #include "results/result_fixtures.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/results/tables.hpp"

@@ -5,6 +5,8 @@
 #include <array>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"

@@ -4,6 +4,8 @@
 
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "support/glb_inspect.hpp"
 #include "support/mesh_builders.hpp"

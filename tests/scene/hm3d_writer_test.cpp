@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <unordered_map>
 
+#include <nlohmann/json.hpp>
+
 #include "scene/house_fixtures.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/scene/house_generator.hpp"

@@ -8,6 +8,8 @@
 #include <limits>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/error.hpp"
 #include "stegnav/scene/hm3d_writer.hpp"
 #include "stegnav/sim/geodesic.hpp"

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "scene/house_fixtures.hpp"
 #include "stegnav/core/error.hpp"
 #include "support/temp_dir.hpp"

@@ -3,9 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "stegnav/core/error.hpp"
 
@@ -24,7 +27,10 @@ CommandResult stegnav_in_source(const std::string& arguments, const std::string&
   return run_command(stegnav_in_source_command(arguments, environment));
 }
 
-void make_tiny_split(const std::string& root, int episodes_per_scene) {
+namespace {
+
+// generates the tiny split under `root` with stegnav itself
+void generate_tiny_split(const std::string& root, int episodes_per_scene) {
   const CommandResult scenes =
       stegnav_in_source("gen-scenes --out " + shell_quote(root) + " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
   INFO(scenes.stderr_text);
@@ -34,6 +40,25 @@ void make_tiny_split(const std::string& root, int episodes_per_scene) {
                                                    " --kind goat --episodes-per-scene " + std::to_string(episodes_per_scene) + " --seed 3");
   INFO(episodes.stderr_text);
   REQUIRE(episodes.exit_code == 0);
+}
+
+}  // namespace
+
+void make_tiny_split(const std::string& root, int episodes_per_scene) {
+  // ctest generates the split once (the fixture "cli: the shared tiny split
+  // is generated") into $STEGNAV_TEST_SPLIT/<episodes per scene>/: copied
+  // from there, byte for byte what the commands below would write
+  const char* shared = std::getenv("STEGNAV_TEST_SPLIT");
+  const std::filesystem::path made = shared != nullptr ? std::filesystem::path(shared) / std::to_string(episodes_per_scene)
+                                                       : std::filesystem::path();
+  if (!made.empty() && std::filesystem::is_directory(made / "episodes") && std::filesystem::is_directory(made / "scenes")) {
+    std::filesystem::create_directories(root);
+    for (const char* part : {"scenes", "episodes"}) {
+      std::filesystem::copy(made / part, std::filesystem::path(root) / part, std::filesystem::copy_options::recursive);
+    }
+    return;
+  }
+  generate_tiny_split(root, episodes_per_scene);
 }
 
 nlohmann::json default_config_with(const nlohmann::json& changes) {

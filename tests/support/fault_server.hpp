@@ -23,6 +23,7 @@
 #include <string>
 #include <thread>
 #include <vector>
+#include <nlohmann/json.hpp>
 
 namespace stegnav::test {
 

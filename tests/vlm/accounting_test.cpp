@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/vlm/accounting.hpp"
 
 using namespace stegnav::vlm;

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "sample_requests.hpp"
 #include "stegnav/vlm/offline_reasoner.hpp"
 #include "stegnav/vlm/output_parsers.hpp"

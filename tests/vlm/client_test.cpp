@@ -1,6 +1,8 @@
 // ask(): parse, one re-ask, then the fallback; against the real test server.
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "sample_requests.hpp"
 #include "stegnav/vlm/client.hpp"
 #include "stegnav/vlm/openai_backend.hpp"

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/core/base64.hpp"
 #include "stegnav/vlm/image_encoding.hpp"

@@ -2,6 +2,8 @@
 // itself checked here, on the real schema and on small inline ones.
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "support/json_schema.hpp"
 
 using stegnav::test::JsonSchema;

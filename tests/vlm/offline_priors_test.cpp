@@ -2,6 +2,8 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "offline_prompts.hpp"
 #include "stegnav/vlm/offline_priors.hpp"
 #include "support/temp_dir.hpp"

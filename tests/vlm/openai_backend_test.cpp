@@ -4,6 +4,8 @@
 #include <chrono>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "sample_requests.hpp"
 #include "stegnav/vlm/openai_backend.hpp"
 #include "support/http_test_server.hpp"

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "sample_requests.hpp"
 #include "stegnav/vlm/openai_wire.hpp"
 #include "stegnav/vlm/request_hash.hpp"

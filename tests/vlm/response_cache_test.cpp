@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "sample_requests.hpp"
 #include "stegnav/vlm/openai_backend.hpp"
 #include "stegnav/vlm/request_hash.hpp"

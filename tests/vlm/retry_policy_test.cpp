@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/vlm/retry_policy.hpp"
 
 using namespace stegnav::vlm;

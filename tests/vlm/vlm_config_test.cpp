@@ -2,6 +2,8 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/vlm/vlm_config.hpp"
 #include "support/temp_dir.hpp"
 

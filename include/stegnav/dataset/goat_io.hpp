@@ -6,7 +6,7 @@
 // and ignores fields it does not use, as real files carry more.
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "stegnav/dataset/goat_episode.hpp"
 

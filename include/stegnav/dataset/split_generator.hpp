@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "stegnav/dataset/generation_scene.hpp"
 #include "stegnav/dataset/goat_generator.hpp"

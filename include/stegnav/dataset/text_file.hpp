@@ -5,7 +5,7 @@
 // that is truncated or corrupt.
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 namespace stegnav::dataset {
 

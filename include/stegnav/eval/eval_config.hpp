@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "stegnav/agent/agent_config.hpp"
 #include "stegnav/eval/sim_embodiment.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <tuple>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 namespace stegnav::results {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "stegnav/results/episode_result.hpp"
 #include "stegnav/results/subtask_result.hpp"

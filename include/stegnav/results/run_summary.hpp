@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "stegnav/dataset/metrics.hpp"
 #include "stegnav/results/episode_result.hpp"

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "stegnav/core/geometry.hpp"
 #include "stegnav/scene/catalog.hpp"

@@ -4,7 +4,7 @@
 // bodies and reading replies. Pure functions, no network.
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "stegnav/vlm/image_encoding.hpp"
 #include "stegnav/vlm/message.hpp"

@@ -5,7 +5,7 @@
 // so the address does not depend on PNG or JPEG encoder versions.
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "stegnav/vlm/backend.hpp"
 
