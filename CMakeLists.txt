@@ -27,6 +27,15 @@ find_package(octomap 1.9 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+# libFuzzer targets (clang): every target of such a build gets the coverage
+# instrumentation and the sanitizers (cmake/Fuzz.cmake defines the targets)
+option(STEGNAV_FUZZ "Build the libFuzzer targets (clang only; instruments every target)" OFF)
+if(STEGNAV_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # One library per pipeline stage; its links say which stages it may use, and
 # cmake/Layering.cmake checks them (and every #include) once all are defined.
 # A stage's private headers sit beside its sources in src/<stage>/: no other
@@ -190,7 +199,7 @@ if(STEGNAV_BUILD_TESTS)
       # a test file (Catch's file-name tags), so both cores share them
       foreach(source IN LISTS sources)
         get_filename_component(file ${source} NAME_WE)
-        add_test(NAME "${stage}: every case of ${file}" COMMAND test_${stage} -# "[#${file}]"
+        add_test(NAME "${stage}: every case of ${file}" COMMAND test_${stage} --filenames-as-tags "[#${file}]"
                  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
         set_tests_properties("${stage}: every case of ${file}" PROPERTIES LABELS ${label} TIMEOUT 3600 ${extra})
       endforeach()

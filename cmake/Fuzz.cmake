@@ -5,7 +5,6 @@
 # instrumented build scripts/sanitize.sh runs the test suite in: the
 # libraries' coverage instrumentation costs the tests little, and the code is
 # compiled once for both).
-option(STEGNAV_FUZZ "Build the libFuzzer targets (clang only; instruments every stegnav library)" OFF)
 if(NOT STEGNAV_FUZZ)
   return()
 endif()
@@ -16,17 +15,12 @@ endif()
 
 set(STEGNAV_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
-# coverage and sanitizers in our own code too, not only in the target's file:
-# every stegnav_* library (defined above this include) gets the
-# instrumentation, and whatever links one links the sanitizer runtimes
-get_property(stegnav_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
-foreach(target IN LISTS stegnav_targets)
-  get_target_property(type ${target} TYPE)
-  if(target MATCHES "^stegnav_" AND type STREQUAL "STATIC_LIBRARY")
-    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link ${STEGNAV_FUZZ_SANITIZERS})
-    target_link_options(${target} INTERFACE -fsanitize=address,undefined)
-  endif()
-endforeach()
+# Coverage and sanitizers in our own code too, not only in the target's file:
+# the top-level CMakeLists.txt compiles every target of this build (the
+# libraries, the binary, the tests) with -fsanitize=fuzzer-no-link and the
+# sanitizers when STEGNAV_FUZZ is on, before any target is defined, so one
+# precompiled header serves them all and the test suite runs on the same
+# objects the fuzz targets link.
 
 # fuzz_<what>: the file and the libraries it needs
 function(stegnav_fuzz_target what)

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stegnav/core/error.hpp"
 #include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
@@ -214,7 +215,10 @@ TEST_CASE("eval shard cli: two shards hold each subtask once and merge into the 
   std::set<SubtaskKey> shard_keys;
   for (const auto& [key, shard] : shard_of) shard_keys.insert(key);
   CHECK(shard_keys == single_keys);
-  CHECK(single_keys.size() == 12);  // the split: 7 + 5 subtasks (checked so a smaller split is noticed)
+  // every subtask of the split (checked so a smaller run is noticed)
+  const int split_subtasks = tiny_split_subtasks(split_root());
+  CHECK(split_subtasks >= 10);
+  CHECK(single_keys.size() == static_cast<size_t>(split_subtasks));
 
   const CommandResult merged = stegnav_in_source("merge " + shell_quote(dir.path("shard0")) + " " +
                                                  shell_quote(dir.path("shard1")) + " --out " +
@@ -222,7 +226,7 @@ TEST_CASE("eval shard cli: two shards hold each subtask once and merge into the 
   INFO(merged.stderr_text);
   REQUIRE(merged.exit_code == 0);
   CHECK_THAT(merged.stdout_text, Catch::Contains("merged 2 shard(s) of 2"));
-  CHECK_THAT(merged.stdout_text, Catch::Contains("2 episodes, 12 subtasks"));
+  CHECK_THAT(merged.stdout_text, Catch::Contains(cat("2 episodes, ", split_subtasks, " subtasks")));
   check_equals_single_run(dir.path("merged"));
 
   // one shard alone merges too, and says which shard is missing

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stegnav/core/error.hpp"
 #include "support/eval_runs.hpp"
 #include "support/fault_server.hpp"
 #include "support/temp_dir.hpp"
@@ -72,7 +73,8 @@ TEST_CASE("fault injection cli: a whole STEGNav run through a failing server com
   const FaultCounts c = server.counts();
   INFO(run.stderr_text);
   REQUIRE(run.exit_code == 0);
-  CHECK_THAT(run.stdout_text, Catch::Contains("12 subtasks"));
+  const int split_subtasks = tiny_split_subtasks(dir.root());
+  CHECK_THAT(run.stdout_text, Catch::Contains(cat(split_subtasks, " subtasks")));
 
   // every subtask and episode has exactly one line
   const std::vector<nlohmann::json> subtasks = read_jsonl(out + "/subtasks.jsonl");
@@ -90,8 +92,8 @@ TEST_CASE("fault injection cli: a whole STEGNav run through a failing server com
       CHECK_THAT(line.at("failure_reason").get<std::string>(), Catch::Contains("malformed reply JSON"));
     }
   }
-  CHECK(subtasks.size() == kTinySplitSubtasks);
-  CHECK(keys.size() == kTinySplitSubtasks);
+  CHECK(subtasks.size() == static_cast<size_t>(split_subtasks));
+  CHECK(keys.size() == static_cast<size_t>(split_subtasks));
   const std::vector<nlohmann::json> episodes = read_jsonl(out + "/episodes.jsonl");
   CHECK(episodes.size() == kTinySplitEpisodes);
   for (const nlohmann::json& episode : episodes) CHECK_FALSE(episode.at("crashed").get<bool>());
@@ -119,7 +121,7 @@ TEST_CASE("fault injection cli: a whole STEGNav run through a failing server com
   const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
   const nlohmann::json& vlm = summary.at("vlm");
   INFO("summary.vlm " << vlm.dump() << ", crashed subtasks " << summary.at("crashed_subtasks"));
-  CHECK(summary.at("subtasks") == kTinySplitSubtasks);
+  CHECK(summary.at("subtasks") == split_subtasks);
   CHECK(vlm.at("retries").get<int>() == retries);
   CHECK(vlm.at("fallbacks").get<int>() == fallbacks);
   CHECK(summary.at("crashed_subtasks").get<int>() == crashed);

@@ -61,6 +61,22 @@ void make_tiny_split(const std::string& root, int episodes_per_scene) {
   generate_tiny_split(root, episodes_per_scene);
 }
 
+int tiny_split_subtasks(const std::string& root) {
+  int subtasks = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(root + "/episodes/content")) {
+    if (entry.path().string().size() < 8 || entry.path().string().rfind(".json.gz") != entry.path().string().size() - 8) {
+      continue;
+    }
+    const CommandResult unzipped = run_command("gzip -dc " + shell_quote(entry.path().string()));
+    REQUIRE(unzipped.exit_code == 0);
+    const nlohmann::json file = nlohmann::json::parse(unzipped.stdout_text);
+    for (const nlohmann::json& episode : file.at("episodes")) {
+      subtasks += static_cast<int>(episode.at("tasks").size());
+    }
+  }
+  return subtasks;
+}
+
 nlohmann::json default_config_with(const nlohmann::json& changes) {
   nlohmann::json config = nlohmann::json::parse(read_text(source_dir() + "/configs/default.json"));
   config.merge_patch(changes);

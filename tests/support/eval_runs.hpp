@@ -24,11 +24,14 @@ CommandResult stegnav_in_source(const std::string& arguments, const std::string&
 
 // Generates the split of tests/cli/eval_shard_cli_test.cpp under `root`: one
 // generated house (seed 11, 3 to 4 rooms) in root/scenes/val and two GOAT
-// episodes (seed 3; 7 + 5 = 12 subtasks) in root/episodes, or
-// `episodes_per_scene` of them. REQUIREs success.
+// episodes (seed 3) in root/episodes, or `episodes_per_scene` of them.
+// REQUIREs success. The generator is seeded, but how many subtasks it writes
+// depends on the compiler's floating point (7 + 5 = 12 with gcc -O3, 17 with
+// clang -O1): tests count them with tiny_split_subtasks().
 void make_tiny_split(const std::string& root, int episodes_per_scene = 2);
-constexpr int kTinySplitSubtasks = 12;
 constexpr int kTinySplitEpisodes = 2;
+// The subtasks of the split under `root` (every episode file of root/episodes).
+int tiny_split_subtasks(const std::string& root);
 
 // configs/default.json with `changes` merged over it (JSON merge patch).
 nlohmann::json default_config_with(const nlohmann::json& changes);

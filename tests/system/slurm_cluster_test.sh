@@ -4,7 +4,7 @@
 #
 #   slurm_cluster_test.sh STEGNAV SOURCE_DIR
 #
-# 1. makes a tiny split (one generated house, two GOAT episodes, 12 subtasks)
+# 1. makes a tiny split (one generated house, two GOAT episodes, 12 subtasks with gcc)
 #    and evaluates it in one process (`stegnav eval --agent frontier`: the
 #    frontier baseline, fast and without a VLM);
 # 2. starts munged (own socket and key), slurmctld -D and slurmd -D, all under
@@ -261,10 +261,10 @@ done
 
 # compare_with_single MERGED: summary.json and the lines equal the single run's but for the clock
 compare_with_single() {
-  "$python" - "$single" "$1" "$shards" <<'EOF' || fail "$1 differs from the single run $single"
-import json, sys
+  "$python" - "$single" "$1" "$shards" "$split/episodes" <<'EOF' || fail "$1 differs from the single run $single"
+import glob, gzip, json, sys
 
-single, merged, shards = sys.argv[1], sys.argv[2], int(sys.argv[3])
+single, merged, shards, episodes = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
 
 def summary(run):
     with open(run + "/summary.json") as f:
@@ -298,9 +298,17 @@ with open(merged + "/manifest.json") as f:
 if manifest["shard"] != {"index": 0, "count": 1} or len(manifest["merged_from"]) != shards:
     ok = False
     print(f"manifest.json: shard {manifest['shard']}, merged from {len(manifest['merged_from'])} shard(s)")
-if a["subtasks"] != 12 or a["episodes"] != 2:
+# every episode and subtask of the split (how many the generator writes
+# depends on the compiler's floating point: 12 subtasks with gcc, 17 with clang)
+split_episodes = split_subtasks = 0
+for path in glob.glob(episodes + "/content/*.json.gz"):
+    with gzip.open(path, "rt") as f:
+        for episode in json.load(f)["episodes"]:
+            split_episodes += 1
+            split_subtasks += len(episode["tasks"])
+if a["subtasks"] != split_subtasks or a["episodes"] != split_episodes or split_episodes != 2:
     ok = False
-    print(f"the split changed: {a['episodes']} episodes, {a['subtasks']} subtasks (expected 2 and 12)")
+    print(f"the run has {a['episodes']} episodes, {a['subtasks']} subtasks; the split {split_episodes} and {split_subtasks}")
 if ok:
     print(f"merged summary equals the single run's: {a['episodes']} episodes, {a['subtasks']} subtasks, "
           f"SR {a['success_rate']:.3f}, SPL {a['spl']:.3f}")
