@@ -31,35 +31,32 @@ void write_json_file(const std::string& path, const nlohmann::json& value) {
 }
 
 JsonFields::JsonFields(const nlohmann::json& object, std::string source, std::string prefix)
-    : object_(object.is_null() ? kEmptyObject : object),
-      source_(std::move(source)),
-      prefix_(std::move(prefix)) {
-  if (!object_.is_object()) {
-    throw Error(cat(source_, ": ", prefix_.empty() ? std::string("top level") : prefix_,
-                    ": expected an object, got ", object_.dump()));
-  }
+    : node_(object.is_null() ? kEmptyObject : object, std::move(source), "", std::move(prefix)) {
+  if (!node_.json().is_object()) node_.fail_type("an object");
 }
 
 std::string JsonFields::where(const std::string& key) const {
-  return cat(source_, ": ", prefix_.empty() ? key : prefix_ + "." + key);
+  return cat(node_.source(), ": ", node_.path().empty() ? key : node_.path() + "." + key);
 }
 
-std::string JsonFields::section() const { return prefix_.empty() ? source_ : cat(source_, ": ", prefix_); }
+std::string JsonFields::section() const {
+  return node_.path().empty() ? node_.source() : cat(node_.source(), ": ", node_.path());
+}
 
 const nlohmann::json* JsonFields::take(const char* key) {
   seen_.insert(key);
-  auto it = object_.find(key);
-  return it == object_.end() ? nullptr : &*it;
+  const auto it = node_.json().find(key);
+  return it == node_.json().end() ? nullptr : &*it;
 }
 
 JsonFields JsonFields::object(const char* key) {
   const nlohmann::json* field = take(key);
-  const std::string path = prefix_.empty() ? std::string(key) : prefix_ + "." + key;
-  return JsonFields(field == nullptr ? kEmptyObject : *field, source_, path);
+  const std::string path = node_.path().empty() ? std::string(key) : node_.path() + "." + key;
+  return JsonFields(field == nullptr ? kEmptyObject : *field, node_.source(), path);
 }
 
 void JsonFields::finish() const {
-  for (auto it = object_.begin(); it != object_.end(); ++it) {
+  for (auto it = node_.json().begin(); it != node_.json().end(); ++it) {
     if (seen_.count(it.key()) == 0) throw Error(cat(where(it.key()), ": unknown field"));
   }
 }

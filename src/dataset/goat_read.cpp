@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "json_node.hpp"
+#include "stegnav/core/json_node.hpp"
 #include "stegnav/dataset/text_file.hpp"
 
 namespace stegnav::dataset {

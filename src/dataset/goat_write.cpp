@@ -1,7 +1,7 @@
 // Writing GOAT-Bench episode files in the real files' layout.
 #include <nlohmann/json.hpp>
 
-#include "json_node.hpp"
+#include "stegnav/core/json_node.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/text_file.hpp"
 

@@ -1,7 +1,7 @@
 // ObjectNav (HM3D) episode files, read strictly and written as habitat-lab's.
 #include <nlohmann/json.hpp>
 
-#include "json_node.hpp"
+#include "stegnav/core/json_node.hpp"
 #include "stegnav/dataset/objectnav_episode.hpp"
 #include "stegnav/dataset/text_file.hpp"
 

@@ -12,6 +12,8 @@ namespace stegnav {
 using Vec2f = Eigen::Vector2f;
 using Vec3f = Eigen::Vector3f;
 using Quatf = Eigen::Quaternionf;
+using QuatXyzw = std::array<double, 4>;  // a rotation as files store it: [x, y, z, w]
+constexpr QuatXyzw kIdentityXyzw = {0.0, 0.0, 0.0, 1.0};
 
 constexpr double kPi = 3.14159265358979323846;
 inline double deg_to_rad(double deg) { return deg * kPi / 180.0; }

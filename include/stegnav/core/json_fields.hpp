@@ -3,6 +3,9 @@
 // wrong type, out of its range, or not known to the struct is a stegnav::Error
 // naming the file and the field, e.g.
 //   "configs/eval.json: camera.hfov_deg = 0: must be in (0, 180)".
+// It is the strict object view of JsonNode (core/json_node.hpp), the one JSON
+// reader: the values, their paths and the messages are JsonNode's, and
+// JsonFields adds that every field must be asked for (finish()).
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -12,6 +15,7 @@
 #include <type_traits>
 
 #include "stegnav/core/error.hpp"
+#include "stegnav/core/json_node.hpp"
 
 namespace stegnav {
 
@@ -34,9 +38,7 @@ class JsonFields {
     if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
       // nlohmann's get<T>() would truncate 2.5, wrap 2^40 and convert 1e10
       // with undefined behaviour: only integers that T holds are read
-      if (!field->is_number_integer()) {
-        throw Error(cat(where(key), ": expected ", type_name<T>(), ", got ", field->dump()));
-      }
+      if (!field->is_number_integer()) node_.member(key).fail_type(type_name<T>());
       const bool fits = field->is_number_unsigned()
                             ? field->get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
                             : field->get<std::int64_t>() >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
@@ -50,7 +52,7 @@ class JsonFields {
     try {
       *value = field->get<T>();
     } catch (const nlohmann::json::exception&) {
-      throw Error(cat(where(key), ": expected ", type_name<T>(), ", got ", field->dump()));
+      node_.member(key).fail_type(type_name<T>());
     }
   }
 
@@ -73,7 +75,7 @@ class JsonFields {
     return value;
   }
 
-  bool has(const char* key) const { return object_.contains(key); }
+  bool has(const char* key) const { return node_.json().contains(key); }
   // The nested object `key` (an empty object when absent).
   JsonFields object(const char* key);
   // Throws for the first field that no read() or object() asked for.
@@ -83,7 +85,7 @@ class JsonFields {
   // This object itself: "run.json: vlm" for a nested section, "vlm.json" at
   // the top level of a file.
   std::string section() const;
-  const std::string& source() const { return source_; }
+  const std::string& source() const { return node_.source(); }
 
  private:
   const nlohmann::json* take(const char* key);
@@ -96,9 +98,7 @@ class JsonFields {
     else return "a value of another type";
   }
 
-  const nlohmann::json& object_;
-  std::string source_;
-  std::string prefix_;
+  JsonNode node_;  // the object, its file and its path
   std::set<std::string> seen_;
   static const nlohmann::json kEmptyObject;
 };

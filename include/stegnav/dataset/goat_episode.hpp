@@ -28,8 +28,6 @@ std::string_view to_string(Modality modality);
 // nullopt for a name other than "object", "description" or "image".
 std::optional<Modality> parse_modality(std::string_view name);
 
-using QuatXyzw = std::array<double, 4>;  // a rotation as files store it: [x, y, z, w]
-constexpr QuatXyzw kIdentityXyzw = {0.0, 0.0, 0.0, 1.0};
 
 struct AgentPose {
   Vec3f position_m = Vec3f::Zero();     // feet on the floor (world metres)

@@ -1,21 +1,17 @@
-#include <nlohmann/json.hpp>
+#include "stegnav/core/json_node.hpp"
 
-#include "json_node.hpp"
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <limits>
 
-namespace stegnav::dataset {
-namespace {
+namespace stegnav {
 
-// A short rendering of a value for messages.
-std::string shown(const nlohmann::json& value) {
+std::string shown_json(const nlohmann::json& value) {
   std::string text = value.dump();
   if (text.size() > 60) text = text.substr(0, 57) + "...";
   return text;
 }
-
-}  // namespace
 
 JsonNode::JsonNode(const nlohmann::json& value, std::string source, std::string context, std::string path)
     : value_(value), source_(std::move(source)), context_(std::move(context)), path_(std::move(path)) {}
@@ -24,7 +20,14 @@ void JsonNode::fail(const std::string& problem) const {
   throw Error(cat(source_, ": ", context_, path_.empty() ? std::string("top level") : path_, ": ", problem));
 }
 
-void JsonNode::fail_type(const char* expected) const { fail(cat("expected ", expected, ", got ", shown(value_))); }
+void JsonNode::fail_type(const char* expected) const { fail(cat("expected ", expected, ", got ", shown_json(value_))); }
+
+JsonNode JsonNode::member(const char* key) const {
+  static const nlohmann::json kNull;
+  const std::string path = path_.empty() ? std::string(key) : path_ + "." + key;
+  const auto it = value_.is_object() ? value_.find(key) : value_.end();
+  return JsonNode(it == value_.end() ? kNull : *it, source_, context_, path);
+}
 
 JsonNode JsonNode::at(const char* key) const {
   if (!value_.is_object()) fail_type("an object");
@@ -123,4 +126,4 @@ nlohmann::json vec3_json(const Vec3f& v) { return {round5(v.x()), round5(v.y()),
 
 nlohmann::json quat_json(const QuatXyzw& q) { return {round5(q[0]), round5(q[1]), round5(q[2]), round5(q[3])}; }
 
-}  // namespace stegnav::dataset
+}  // namespace stegnav

@@ -1,9 +1,12 @@
 #pragma once
-// Strict reading of episode files: a JSON value with where it sits, so that
-// a missing field or one of the wrong type is a stegnav::Error naming the
-// file, the episode and the field, e.g.
+// The one strict JSON reader: a JSON value with where it sits, so that a
+// missing field or one of the wrong type is a stegnav::Error naming the file,
+// the context and the field, e.g.
 //   "content/X.json.gz: episode 3: start_position[1]: expected a number, got "abc"".
-// Fields nobody asks for are ignored: real files carry more than we read.
+// Read as it is (episode files, result lines), fields nobody asks for are
+// ignored: real files carry more than we read. JsonFields
+// (core/json_fields.hpp) is its strict object view for config structs, which
+// also rejects a field nobody asked for.
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -11,9 +14,9 @@
 #include <vector>
 
 #include "stegnav/core/error.hpp"
-#include "stegnav/dataset/goat_episode.hpp"
+#include "stegnav/core/geometry.hpp"
 
-namespace stegnav::dataset {
+namespace stegnav {
 
 class JsonNode {
  public:
@@ -22,6 +25,10 @@ class JsonNode {
   JsonNode(const nlohmann::json& value, std::string source, std::string context, std::string path);
 
   const nlohmann::json& json() const { return value_; }
+  const std::string& source() const { return source_; }  // the file (or "--flag")
+  const std::string& path() const { return path_; }      // "" at the top level
+  // The member `key` (null when absent), named path.key in messages.
+  JsonNode member(const char* key) const;
   bool is_null() const { return value_.is_null(); }
   // A required member (throws when absent) or an optional one (nullopt when
   // absent or null).
@@ -53,9 +60,12 @@ class JsonNode {
   std::string path_;
 };
 
+// A short rendering of a value for messages (at most 60 characters).
+std::string shown_json(const nlohmann::json& value);
+
 // Rounds to 1e-5 (as GOAT-Bench's files): short, stable numbers in written files.
 double round5(double value);
 nlohmann::json vec3_json(const Vec3f& v);
 nlohmann::json quat_json(const QuatXyzw& q);
 
-}  // namespace stegnav::dataset
+}  // namespace stegnav
