@@ -201,7 +201,14 @@ if(STEGNAV_BUILD_TESTS)
         get_filename_component(file ${source} NAME_WE)
         add_test(NAME "${stage}: every case of ${file}" COMMAND test_${stage} --filenames-as-tags "[#${file}]"
                  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-        set_tests_properties("${stage}: every case of ${file}" PROPERTIES LABELS ${label} TIMEOUT 3600 ${extra})
+        # the files that run the binary for minutes start first (ctest runs the
+        # highest COST first), so the two cores finish together
+        set(cost 1)
+        if(file MATCHES "^(kill_resume|eval_shard|bad_input|secrets|fault_injection)_cli_test$")
+          set(cost 100)
+        endif()
+        set_tests_properties("${stage}: every case of ${file}" PROPERTIES LABELS ${label} TIMEOUT 3600 COST ${cost}
+                             ${extra})
       endforeach()
     elseif(STEGNAV_TESTS_PER_EXECUTABLE)
       add_test(NAME "${stage}: every case" COMMAND test_${stage}

@@ -24,7 +24,11 @@ echo "sanitize: build took $((built - start)) s"
 
 cd "$instrumented_dir"
 status=0
-echo "sanitize: $(ctest -N | sed -n 's/^Total Tests: //p') tests (one per stage executable)"
-ctest --output-on-failure -j "${JOBS:-2}" --timeout 3600 || status=$?
+# the system tests (report in Chromium, the Slurm cluster) run in the Release
+# suite (scripts/test.sh) only: the binary's code they drive (eval, shards,
+# merge, report) runs under the sanitizers in the cli and unit tests, and
+# under ASan they would add some three minutes of a 30-minute CI budget
+echo "sanitize: $(ctest -N -LE system | sed -n 's/^Total Tests: //p') tests (one per stage executable; label system left out)"
+ctest --output-on-failure -j "${JOBS:-2}" --timeout 3600 -LE system || status=$?
 echo "sanitize: tests took $(( $(date +%s) - built )) s (ctest exit $status)"
 exit $status
