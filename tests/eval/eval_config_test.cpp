@@ -129,15 +129,13 @@ TEST_CASE("eval config: --resume refuses a change in any section, naming the fie
     change.apply(&changed);
     results::Manifest now = previous;
     now.config = to_json(changed);
-    const std::string before = config_differences(previous.config, now.config).size() == 1
-                                   ? config_differences(previous.config, now.config)[0].here.dump()
-                                   : "";
-    REQUIRE(config_differences(now.config, previous.config).size() == 1);
-    const ConfigDifference d = config_differences(now.config, previous.config).front();
+    const std::vector<ConfigDifference> differences = config_differences(now.config, previous.config);
+    REQUIRE(differences.size() == 1);
+    const ConfigDifference& d = differences.front();
     CHECK(d.path == change.field);
     CHECK_THROWS_WITH(results::check_compatible(previous, now, results::Compatibility::resume, "RUN/manifest.json",
                                                 "--resume"),
-                      cat("--resume: ", change.field, " is ", d.here.dump(), " here but ", before,
+                      cat("--resume: ", change.field, " is ", d.here.dump(), " here but ", d.there.dump(),
                           " in RUN/manifest.json"));
   }
 }
