@@ -11,6 +11,13 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 option(STEGNAV_BUILD_TESTS "Build the Catch2 test suite" ON)
+# Unity build: each target's sources compiled in batches of eight (CMake's
+# UNITY_BUILD), so a fresh build parses each header once a batch instead of
+# once a file (docs/hardening.md, "In CI"); turn it off for quick
+# incremental builds of one file.
+option(STEGNAV_UNITY_BUILD "Compile each target's sources in batches (CMake UNITY_BUILD)" ON)
+set(CMAKE_UNITY_BUILD ${STEGNAV_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -42,7 +49,7 @@ endif()
 # stage can include them.
 function(stegnav_stage_library stage)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/*.cpp)
-  add_library(stegnav_${stage} STATIC ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/src/stage_anchor.cpp)
+  add_library(stegnav_${stage} STATIC ${sources})
   target_include_directories(stegnav_${stage} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage})
 endfunction()
@@ -135,7 +142,8 @@ if(STEGNAV_PCH)
   endforeach()
   target_precompile_headers(stegnav REUSE_FROM stegnav_core)
   # the two sources with definitions of their own compile without it
-  set_source_files_properties(src/core/version.cpp src/core/data_paths.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  set_source_files_properties(src/core/version.cpp src/core/data_paths.cpp
+                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 
 # the layering, enforced: forbidden links stop the configure (FATAL_ERROR)
@@ -152,6 +160,8 @@ if(STEGNAV_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
   add_library(stegnav_test_main STATIC tests/test_main.cpp tests/test_pch.cpp)
+  # Catch's main and implementation (CATCH_CONFIG_MAIN) in a translation unit of its own
+  set_source_files_properties(tests/test_main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_link_libraries(stegnav_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen nlohmann_json::nlohmann_json)
   # the definitions the tests see, here too, so the tests' precompiled header matches them
   target_compile_definitions(stegnav_test_main PUBLIC
@@ -165,7 +175,8 @@ if(STEGNAV_BUILD_TESTS)
   file(GLOB_RECURSE support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
   add_library(stegnav_test_support STATIC ${support_sources})
   target_include_directories(stegnav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  target_link_libraries(stegnav_test_support PUBLIC stegnav_scene stegnav_sim stegnav_core Catch2::Catch2)
+  # fault_server.cpp speaks the VLM wire format (stegnav_vlm)
+  target_link_libraries(stegnav_test_support PUBLIC stegnav_scene stegnav_sim stegnav_vlm stegnav_core Catch2::Catch2)
   target_compile_definitions(stegnav_test_support PUBLIC
     STEGNAV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     STEGNAV_BINARY="$<TARGET_FILE:stegnav>")

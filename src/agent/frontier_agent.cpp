@@ -11,7 +11,6 @@
 namespace stegnav::agent {
 namespace {
 constexpr float kStopDepthM = 2.5f;  // the target is detected within this of the camera
-Vec2f xz(const Vec3f& p) { return Vec2f(p.x(), p.z()); }
 }  // namespace
 
 FrontierAgent::FrontierAgent(StegnavConfig config, RoomPriors priors)

@@ -9,7 +9,6 @@ constexpr int kForwardStepsBetweenReplans = 4;
 constexpr int kMaxCollisions = 3;
 constexpr float kWaypointReachedM = 0.15f;
 
-Vec2f xz(const Vec3f& p) { return Vec2f(p.x(), p.z()); }
 
 }  // namespace
 

@@ -13,7 +13,6 @@ namespace stegnav::agent {
 namespace {
 
 int label_of(mapping::ObjectId id) { return static_cast<int>(mapping::to_int(id)); }
-Vec2f xz(const Vec3f& p) { return Vec2f(p.x(), p.z()); }
 
 // the index of the view whose heading points most nearly at `target`
 size_t facing_view(const StepViews& step, const Vec2f& target) {

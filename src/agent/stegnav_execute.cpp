@@ -10,7 +10,6 @@
 namespace stegnav::agent {
 namespace {
 
-Vec2f xz(const Vec3f& p) { return Vec2f(p.x(), p.z()); }
 
 }  // namespace
 

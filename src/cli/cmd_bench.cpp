@@ -15,7 +15,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: stegnav bench render --scene FILE [--json] [--seconds S] [--threads N]
+constexpr const char* kBenchHelp = R"(usage: stegnav bench render --scene FILE [--json] [--seconds S] [--threads N]
 
 Frames/s and Mrays/s (one primary ray a pixel) at 256x256 and 640x480 for three
 renderers in one run: embree-raw-depth (packet ray casting, no shading: the
@@ -170,7 +170,7 @@ int bench_render(Args& args) {
 
 int run_bench(const Arguments& arguments) {
   if (arguments.empty() || arguments[0] == "--help") {
-    std::printf("%s", kHelp);
+    std::printf("%s", kBenchHelp);
     return arguments.empty() ? 2 : 0;
   }
   if (arguments[0] != "render") {
@@ -178,7 +178,7 @@ int run_bench(const Arguments& arguments) {
   }
   Args args("stegnav bench render", Arguments(arguments.begin() + 1, arguments.end()));
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kBenchHelp);
     return 0;
   }
   return bench_render(args);

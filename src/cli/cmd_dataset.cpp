@@ -11,7 +11,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: stegnav dataset stats PATH [--json]
+constexpr const char* kDatasetHelp = R"(usage: stegnav dataset stats PATH [--json]
 
 Summarises GOAT-Bench or ObjectNav episodes without their scenes: scenes,
 episodes, subtasks, subtasks per modality (object, description, image),
@@ -29,7 +29,7 @@ options:
 int run_dataset(const Arguments& arguments) {
   Args args("stegnav dataset", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kDatasetHelp);
     return 0;
   }
   const bool json = args.flag("--json");

@@ -11,7 +11,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: stegnav gen-episodes --scenes DIR --out DIR --kind goat|objectnav
+constexpr const char* kGenEpisodesHelp = R"(usage: stegnav gen-episodes --scenes DIR --out DIR --kind goat|objectnav
                             --episodes-per-scene N --seed S
 
 Makes episodes for every scene folder in --scenes (HM3D layout, as
@@ -35,7 +35,7 @@ options:
 int run_gen_episodes(const Arguments& arguments) {
   Args args("stegnav gen-episodes", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kGenEpisodesHelp);
     return 0;
   }
   const std::string scenes_dir = args.required("--scenes");

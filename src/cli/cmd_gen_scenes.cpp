@@ -16,7 +16,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: stegnav gen-scenes --out DIR --count N --seed S [options]
+constexpr const char* kGenScenesHelp = R"(usage: stegnav gen-scenes --out DIR --count N --seed S [options]
 
 Generates N furnished houses (scene k from seed S + k) and writes each in
 HM3D's layout under DIR/scenes/<split>/<NNNNN-name>/: <name>.glb (render
@@ -76,7 +76,7 @@ nlohmann::json scene_record(const scene::GeneratedHouse& h, const scene::Hm3dSce
 int run_gen_scenes(const Arguments& arguments) {
   Args args("stegnav gen-scenes", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kGenScenesHelp);
     return 0;
   }
   const std::string out_dir = args.required("--out");

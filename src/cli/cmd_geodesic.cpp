@@ -11,7 +11,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: stegnav geodesic --scene FILE --from x,y,z --to x,y,z [options]
+constexpr const char* kGeodesicHelp = R"(usage: stegnav geodesic --scene FILE --from x,y,z --to x,y,z [options]
 
 Builds the scene's navigable grid and prints one JSON object:
   {"from_navigable": bool, "to_navigable": bool, "metres": number or null}
@@ -32,7 +32,7 @@ options:
 int run_geodesic(const Arguments& arguments) {
   Args args("stegnav geodesic", arguments);
   if (args.flag("--help")) {
-    std::printf("%s%s", kHelp, kNavOptionsHelp);
+    std::printf("%s%s", kGeodesicHelp, kNavOptionsHelp);
     return 0;
   }
   const std::string scene_path = args.required("--scene");

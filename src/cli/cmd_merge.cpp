@@ -12,7 +12,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: stegnav merge RUN_DIR... --out DIR
+constexpr const char* kMergeHelp = R"(usage: stegnav merge RUN_DIR... --out DIR
 
 Combines the run folders of `stegnav eval --shard i/N` runs of one config
 into the run folder DIR: subtasks.jsonl and episodes.jsonl (sorted by scene,
@@ -32,7 +32,7 @@ options:
 int run_merge(const Arguments& arguments) {
   Args args("stegnav merge", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kMergeHelp);
     return 0;
   }
   const std::string out = args.required("--out");

@@ -17,7 +17,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: stegnav navgrid --scene FILE --out map.png [options]
+constexpr const char* kNavgridHelp = R"(usage: stegnav navgrid --scene FILE --out map.png [options]
 
 Builds the scene's navigable grid and writes a top-down PNG: one pixel (or
 --scale x --scale pixels) per cell, x to the right and z downwards, column
@@ -74,7 +74,7 @@ std::array<std::uint8_t, 3> island_color(int island) {
 int run_navgrid(const Arguments& arguments) {
   Args args("stegnav navgrid", arguments);
   if (args.flag("--help")) {
-    std::printf("%s%s", kHelp, kNavOptionsHelp);
+    std::printf("%s%s", kNavgridHelp, kNavOptionsHelp);
     return 0;
   }
   const std::string scene_path = args.required("--scene");

@@ -17,7 +17,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"(usage: stegnav render --scene FILE --position x,y,z --yaw DEG [options] --out DIR
+constexpr const char* kRenderHelp = R"(usage: stegnav render --scene FILE --position x,y,z --yaw DEG [options] --out DIR
 
 Renders one frame of a scene and writes DIR/rgb.png (8-bit RGB), DIR/depth.png
 (16-bit, millimetres of z-depth, 0 = no hit), DIR/instance.png (16-bit semantic
@@ -53,7 +53,7 @@ nlohmann::json visible_instances(const sim::SceneAsset& scene, const InstanceIma
 int run_render(const Arguments& arguments) {
   Args args("stegnav render", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kRenderHelp);
     return 0;
   }
   const std::string scene_path = args.required("--scene");

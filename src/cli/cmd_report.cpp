@@ -10,7 +10,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"HELP(usage: stegnav report RUN_DIR... --out DIR [--no-maps]
+constexpr const char* kReportHelp = R"HELP(usage: stegnav report RUN_DIR... --out DIR [--no-maps]
 
 Writes a static site that opens from file:// (no server, no network) to read
 runs subtask by subtask:
@@ -43,7 +43,7 @@ options:
 int run_report(const Arguments& arguments) {
   Args args("stegnav report", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kReportHelp);
     return 0;
   }
   results::ReportOptions options;

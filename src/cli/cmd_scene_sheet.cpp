@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp = R"(usage: stegnav scene-sheet SCENE_DIR --out sheet.png [options]
+constexpr const char* kSceneSheetHelp = R"(usage: stegnav scene-sheet SCENE_DIR --out sheet.png [options]
 
 Draws a contact sheet of a scene written by `stegnav gen-scenes`: a top-down
 map (rooms coloured by type and labelled, walls, doors, object footprints
@@ -109,7 +109,7 @@ void parse_size(const std::string& text, int* width, int* height) {
 int run_scene_sheet(const Arguments& arguments) {
   Args args("stegnav scene-sheet", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kSceneSheetHelp);
     return 0;
   }
   const std::string out_path = args.required("--out");

@@ -12,7 +12,7 @@
 namespace stegnav::cli {
 namespace {
 
-constexpr const char* kHelp = R"HELP(usage: stegnav tables RUN_DIR... [--sweep SWEEP_DIR] [--trajectories N] --out DIR
+constexpr const char* kTablesHelp = R"HELP(usage: stegnav tables RUN_DIR... [--sweep SWEEP_DIR] [--trajectories N] --out DIR
 
 Regenerates the paper's tables from result files only (each run folder's
 manifest.json, subtasks.jsonl and episodes.jsonl; summaries are recomputed):
@@ -44,7 +44,7 @@ options:
 int run_tables(const Arguments& arguments) {
   Args args("stegnav tables", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kHelp);
+    std::printf("%s", kTablesHelp);
     return 0;
   }
   const std::string sweep = args.value("--sweep").value_or("");

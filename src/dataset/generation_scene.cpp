@@ -10,13 +10,10 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/sim/scene_loader.hpp"
+#include "stegnav/core/elapsed.hpp"
 
 namespace stegnav::dataset {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // "00001-abc" -> "abc" (HM3D's folder and file names).
 std::string name_of_folder(const std::string& folder) {

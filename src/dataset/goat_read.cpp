@@ -89,7 +89,7 @@ EpisodeId read_episode_id(const JsonNode& node) {
   node.fail_type("an integer or a string");
 }
 
-GoatEpisode read_episode(const JsonNode& raw) {
+GoatEpisode read_goat_episode(const JsonNode& raw) {
   GoatEpisode episode;
   episode.episode_id = read_episode_id(raw.at("episode_id"));
   const JsonNode node = raw.within(cat("episode ", episode.episode_id.str(), ": "), "");
@@ -111,7 +111,7 @@ GoatFile goat_from_json(const nlohmann::json& json, const std::string& source) {
   file.source = source;
   file.goals = read_goals(root.at("goals"));
   const JsonNode episodes = root.at("episodes");
-  for (size_t i = 0; i < episodes.array_size(); ++i) file.episodes.push_back(read_episode(episodes.element(i)));
+  for (size_t i = 0; i < episodes.array_size(); ++i) file.episodes.push_back(read_goat_episode(episodes.element(i)));
   validate_goat_file(file);
   return file;
 }

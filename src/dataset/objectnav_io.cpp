@@ -31,7 +31,7 @@ ObjectNavGoal read_goal(const JsonNode& node, const std::string& key) {
   return goal;
 }
 
-ObjectNavEpisode read_episode(const JsonNode& raw) {
+ObjectNavEpisode read_objectnav_episode(const JsonNode& raw) {
   ObjectNavEpisode episode;
   const JsonNode id = raw.at("episode_id");
   if (id.json().is_number_integer()) {
@@ -109,7 +109,7 @@ ObjectNavFile objectnav_from_json(const nlohmann::json& json, const std::string&
     for (size_t i = 0; i < list.array_size(); ++i) goals.push_back(read_goal(list.element(i), key));
   }
   const JsonNode episodes = root.at("episodes");
-  for (size_t i = 0; i < episodes.array_size(); ++i) file.episodes.push_back(read_episode(episodes.element(i)));
+  for (size_t i = 0; i < episodes.array_size(); ++i) file.episodes.push_back(read_objectnav_episode(episodes.element(i)));
   for (const ObjectNavEpisode& episode : file.episodes) episode_goals(file, episode);
   return file;
 }

@@ -11,6 +11,7 @@
 #include "stegnav/core/version.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/split_layout.hpp"
+#include "stegnav/core/elapsed.hpp"
 
 namespace stegnav::dataset {
 namespace {
@@ -25,10 +26,6 @@ std::uint64_t scene_seed(std::uint64_t seed, const std::string& name) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 std::string folder_scene_name(const std::string& folder) {

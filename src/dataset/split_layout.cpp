@@ -6,15 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "stegnav/core/error.hpp"
+#include "stegnav/core/strings.hpp"
 
 namespace stegnav::dataset {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool ends_with(const std::string& text, const std::string& tail) {
-  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 bool is_episode_file(const fs::path& path) {
   const std::string name = path.filename().string();

@@ -10,13 +10,10 @@
 
 #include "stegnav/core/atomic_file.hpp"
 #include "stegnav/core/error.hpp"
+#include "stegnav/core/strings.hpp"
 
 namespace stegnav::dataset {
 namespace {
-
-bool ends_with(const std::string& text, const std::string& tail) {
-  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 bool is_gzip(const std::string& bytes) {
   return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&

@@ -9,12 +9,10 @@
 namespace stegnav::mapping {
 namespace {
 
-constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDz[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 // 8-connected components of the cells with mask[i] == label; each component
 // in scan order, components ordered by their first cell.
-std::vector<std::vector<CellIndex>> components(const OccupancyGrid2D& grid, const std::vector<int>& mask, int label) {
+std::vector<std::vector<CellIndex>> labelled_components(const OccupancyGrid2D& grid, const std::vector<int>& mask, int label) {
   std::vector<std::vector<CellIndex>> out;
   std::vector<std::uint8_t> seen(mask.size(), 0);
   std::vector<CellIndex> stack;
@@ -28,7 +26,7 @@ std::vector<std::vector<CellIndex>> components(const OccupancyGrid2D& grid, cons
       stack.pop_back();
       component.push_back(c);
       for (int k = 0; k < 8; ++k) {
-        const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+        const CellIndex nb{c.col + kNeighbourDx[k], c.row + kNeighbourDz[k]};
         if (!grid.contains(nb)) continue;
         const size_t j = grid.index(nb);
         if (mask[j] != label || seen[j]) continue;
@@ -82,7 +80,7 @@ std::vector<std::vector<CellIndex>> split_by_angle(const OccupancyGrid2D& grid, 
   }
   std::vector<std::vector<CellIndex>> out;
   for (int s = 0; s < sectors; ++s) {
-    for (std::vector<CellIndex>& part : components(grid, label, s)) out.push_back(std::move(part));
+    for (std::vector<CellIndex>& part : labelled_components(grid, label, s)) out.push_back(std::move(part));
   }
   return out;
 }
@@ -160,7 +158,7 @@ UnexploredAround unexplored_around(const OccupancyGrid2D& grid, const std::vecto
   std::vector<CellIndex> stack;
   const auto reach_from = [&](CellIndex c) {
     for (int k = 0; k < 4; ++k) {
-      const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+      const CellIndex nb{c.col + kNeighbourDx[k], c.row + kNeighbourDz[k]};
       if (window.contains(nb) && state[window.local(nb)] == 1) state[window.local(nb)] = 2, stack.push_back(nb);
     }
   };
@@ -232,7 +230,7 @@ std::vector<std::uint8_t> frontier_cell_mask(const GridPlanner& planner) {
     const CellIndex c = stack.back();
     stack.pop_back();
     for (int k = 0; k < 8; ++k) {
-      const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+      const CellIndex nb{c.col + kNeighbourDx[k], c.row + kNeighbourDz[k]};
       if (!grid.contains(nb) || grid.at(nb) != Cell::free) continue;
       const size_t j = grid.index(nb);
       if (connected[j]) continue;
@@ -245,7 +243,7 @@ std::vector<std::uint8_t> frontier_cell_mask(const GridPlanner& planner) {
     if (!connected[i] || grid.cells()[i] != Cell::free) continue;
     const CellIndex c = grid.cell_at(i);
     for (int k = 0; k < 4; ++k) {
-      const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+      const CellIndex nb{c.col + kNeighbourDx[k], c.row + kNeighbourDz[k]};
       if (!grid.contains(nb) || grid.at(nb) == Cell::unexplored) {
         mask[i] = 1;
         break;
@@ -265,7 +263,7 @@ std::vector<Frontier> extract_frontiers(const GridPlanner& planner, const Fronti
 
   // clusters, cut by angle, filtered by size
   std::vector<std::pair<std::vector<CellIndex>, UnexploredAround>> regions;
-  for (std::vector<CellIndex>& cluster : components(grid, label, 1)) {
+  for (std::vector<CellIndex>& cluster : labelled_components(grid, label, 1)) {
     for (std::vector<CellIndex>& part : split_by_angle(grid, std::move(cluster), agent, config.max_span_deg)) {
       const UnexploredAround around = unexplored_around(grid, part, config.gain_dilation_m);
       if (around.opening >= config.min_cells) regions.emplace_back(std::move(part), around);

@@ -11,8 +11,6 @@ namespace stegnav::mapping {
 namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
-constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int kDz[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 }  // namespace
 
@@ -110,10 +108,10 @@ void GridPlanner::run_dijkstra() {
     if (cost > field_m_[i]) continue;  // a stale entry
     const CellIndex c = grid_.cell_at(static_cast<size_t>(i));
     for (int k = 0; k < 8; ++k) {
-      const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+      const CellIndex nb{c.col + kNeighbourDx[k], c.row + kNeighbourDz[k]};
       if (!traversable(nb)) continue;
       // diagonals need both cells beside them
-      if (k >= 4 && (!traversable(CellIndex{c.col + kDx[k], c.row}) || !traversable(CellIndex{c.col, c.row + kDz[k]}))) {
+      if (k >= 4 && (!traversable(CellIndex{c.col + kNeighbourDx[k], c.row}) || !traversable(CellIndex{c.col, c.row + kNeighbourDz[k]}))) {
         continue;
       }
       const size_t j = grid_.index(nb);
@@ -220,7 +218,7 @@ void GridPlanner::refine(std::vector<Vec2f>* path) const {
       const CellIndex c = grid_.cell_of(p[i].x(), p[i].y());
       double best = (p[i] - p[i - 1]).norm() + (p[i + 1] - p[i]).norm();
       for (int k = 0; k < 8; ++k) {
-        const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+        const CellIndex nb{c.col + kNeighbourDx[k], c.row + kNeighbourDz[k]};
         if (!traversable(nb) || grid_.at(nb) != Cell::free) continue;
         const Vec2f q = grid_.center_xz(nb);
         const double length = (q - p[i - 1]).norm() + (p[i + 1] - q).norm();

@@ -9,8 +9,6 @@
 namespace stegnav::mapping {
 namespace {
 
-constexpr int kDx[4] = {1, -1, 0, 0};
-constexpr int kDz[4] = {0, 0, 1, -1};
 
 // distance (in cells) of every free cell to the nearest non-free cell; the
 // grid's outside counts as non-free
@@ -27,7 +25,7 @@ cv::Mat clearance_cells(const OccupancyGrid2D& grid) {
 }
 
 // 4-connected components of `member` cells in row-major discovery order
-std::vector<std::vector<size_t>> components(const OccupancyGrid2D& grid, const std::vector<char>& member) {
+std::vector<std::vector<size_t>> member_components(const OccupancyGrid2D& grid, const std::vector<char>& member) {
   std::vector<std::vector<size_t>> out;
   std::vector<char> seen(member.size(), 0);
   for (size_t start = 0; start < member.size(); ++start) {
@@ -41,7 +39,7 @@ std::vector<std::vector<size_t>> components(const OccupancyGrid2D& grid, const s
       cells.push_back(i);
       const CellIndex c = grid.cell_at(i);
       for (int k = 0; k < 4; ++k) {
-        const CellIndex n{c.col + kDx[k], c.row + kDz[k]};
+        const CellIndex n{c.col + kNeighbourDx[k], c.row + kNeighbourDz[k]};
         if (!grid.contains(n)) continue;
         const size_t j = grid.index(n);
         if (member[j] && !seen[j]) {
@@ -120,7 +118,7 @@ RoomMap segment_rooms(const OccupancyGrid2D& grid, const RoomSegmentationConfig&
     core[i] = distance.at<float>(c.row + 1, c.col + 1) * grid.resolution_m() > config.door_clearance_m;
   }
   std::deque<size_t> queue;
-  for (const std::vector<size_t>& cells : components(grid, core)) {
+  for (const std::vector<size_t>& cells : member_components(grid, core)) {
     if (cells.size() * cell_area_m2 < config.min_core_area_m2) continue;
     const std::int32_t id = static_cast<std::int32_t>(map.rooms_.size());
     map.rooms_.push_back(Room{RoomId{id}, {}, Vec2f::Zero(), 0.0f, "", ""});
@@ -135,7 +133,7 @@ RoomMap segment_rooms(const OccupancyGrid2D& grid, const RoomSegmentationConfig&
     queue.pop_front();
     const CellIndex c = grid.cell_at(i);
     for (int k = 0; k < 4; ++k) {
-      const CellIndex nb{c.col + kDx[k], c.row + kDz[k]};
+      const CellIndex nb{c.col + kNeighbourDx[k], c.row + kNeighbourDz[k]};
       if (!grid.contains(nb) || grid.at(nb) != Cell::free) continue;
       const size_t j = grid.index(nb);
       if (map.room_of_cell_[j] >= 0) continue;
@@ -146,7 +144,7 @@ RoomMap segment_rooms(const OccupancyGrid2D& grid, const RoomSegmentationConfig&
   // free areas no core reached: a room each when large enough
   std::vector<char> left(n, 0);
   for (size_t i = 0; i < n; ++i) left[i] = grid.cells()[i] == Cell::free && map.room_of_cell_[i] < 0;
-  for (const std::vector<size_t>& cells : components(grid, left)) {
+  for (const std::vector<size_t>& cells : member_components(grid, left)) {
     if (cells.size() * cell_area_m2 < config.min_room_area_m2) continue;
     const std::int32_t id = static_cast<std::int32_t>(map.rooms_.size());
     map.rooms_.push_back(Room{RoomId{id}, {}, Vec2f::Zero(), 0.0f, "", ""});

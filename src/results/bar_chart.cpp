@@ -15,12 +15,12 @@ namespace {
 const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214},
                                {189, 103, 148}, {75, 86, 140}, {194, 119, 227}, {127, 127, 127}};
 const cv::Scalar kInk(30, 30, 30), kGrid(225, 225, 225);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr int kChartFont = cv::FONT_HERSHEY_SIMPLEX;
 
 void text_centred(cv::Mat& image, const std::string& text, cv::Point centre, double scale, int thickness = 1) {
   int baseline = 0;
-  const cv::Size size = cv::getTextSize(text, kFont, scale, thickness, &baseline);
-  cv::putText(image, text, {centre.x - size.width / 2, centre.y + size.height / 2}, kFont, scale, kInk, thickness,
+  const cv::Size size = cv::getTextSize(text, kChartFont, scale, thickness, &baseline);
+  cv::putText(image, text, {centre.x - size.width / 2, centre.y + size.height / 2}, kChartFont, scale, kInk, thickness,
               cv::LINE_AA);
 }
 
@@ -65,9 +65,9 @@ void write_bar_chart(const std::string& path, const BarChart& chart) {
     const double v = y_max * i / 5.0;
     const int y = y_of(v);
     cv::line(image, {plot.x, y}, {plot.x + plot.width, y}, kGrid, 1);
-    cv::putText(image, number_text(v), {8, y + 5}, kFont, 0.45, kInk, 1, cv::LINE_AA);
+    cv::putText(image, number_text(v), {8, y + 5}, kChartFont, 0.45, kInk, 1, cv::LINE_AA);
   }
-  cv::putText(image, chart.y_label, {8, plot.y - 10}, kFont, 0.45, kInk, 1, cv::LINE_AA);
+  cv::putText(image, chart.y_label, {8, plot.y - 10}, kChartFont, 0.45, kInk, 1, cv::LINE_AA);
   cv::line(image, {plot.x, plot.y}, {plot.x, plot.y + plot.height}, kInk, 1);
   cv::line(image, {plot.x, plot.y + plot.height}, {plot.x + plot.width, plot.y + plot.height}, kInk, 1);
 
@@ -93,7 +93,7 @@ void write_bar_chart(const std::string& path, const BarChart& chart) {
     const int x = left + static_cast<int>(s % 4) * (plot.width / 4);
     const int y = top + 22 * static_cast<int>(s / 4) - 10;
     cv::rectangle(image, {x, y - 10}, {x + 14, y + 2}, kPalette[s % std::size(kPalette)], cv::FILLED);
-    cv::putText(image, chart.series_labels[s], {x + 20, y + 1}, kFont, 0.45, kInk, 1, cv::LINE_AA);
+    cv::putText(image, chart.series_labels[s], {x + 20, y + 1}, kChartFont, 0.45, kInk, 1, cv::LINE_AA);
   }
   bool written = false;
   try {

@@ -7,10 +7,10 @@
 #include <string>
 #include <tuple>
 
+#include "stegnav/results/episode_result.hpp"
+
 namespace stegnav::results {
 namespace {
-
-using SubtaskKey = std::tuple<std::string, std::string, int>;
 
 SubtaskKey key_of(const SubtaskResult& r) {
   return {r.record.scene_id, r.record.episode_id.str(), r.record.subtask_index};

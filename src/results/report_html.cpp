@@ -1,5 +1,6 @@
 #include "stegnav/results/report_html.hpp"
 
+#include <cstdio>
 #include <map>
 
 #include "stegnav/results/report_assets.hpp"
@@ -27,6 +28,12 @@ std::string escape_html(std::string_view text) {
     }
   }
   return out;
+}
+
+std::string fixed_text(double value, int decimals) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
+  return text;
 }
 
 std::string safe_file_name(std::string_view name) {

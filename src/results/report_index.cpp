@@ -13,12 +13,6 @@
 namespace stegnav::results {
 namespace {
 
-std::string fixed(double value, int decimals) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
-}
-
 std::string modality_label(dataset::Modality m) {
   switch (m) {
     case dataset::Modality::object: return "Object";
@@ -54,7 +48,7 @@ std::string manifest_html(const ReportRun& run) {
   html += fact("run folder", run.folder);
   html += fact("agent", m.agent + (m.ablation.empty() ? "" : " (ablation " + m.ablation + ")"));
   html += fact("profile", m.profile);
-  html += fact("protocol", cat(p.name, ": success within ", fixed(p.success_distance_m, 2), " m, ", p.max_steps,
+  html += fact("protocol", cat(p.name, ": success within ", fixed_text(p.success_distance_m, 2), " m, ", p.max_steps,
                                " actions a subtask"));
   html += fact("VLM backend", m.vlm_backend + (m.vlm_model.empty() ? "" : ", model " + m.vlm_model));
   html += fact("seeds", join(seeds, ", "));
@@ -73,7 +67,7 @@ std::string manifest_html(const ReportRun& run) {
 }
 
 std::string score_row(const std::string& label, const dataset::MeanScores& mean) {
-  const auto pct = [&](double v) { return mean.count ? fixed(100.0 * v, 1) : std::string("--"); };
+  const auto pct = [&](double v) { return mean.count ? fixed_text(100.0 * v, 1) : std::string("--"); };
   return "<tr><th scope=\"row\">" + escape_html(label) + "</th><td class=\"num\">" + std::to_string(mean.count) +
          "</td><td class=\"num\">" + pct(mean.success_rate) + "</td><td class=\"num\">" + pct(mean.spl) +
          "</td></tr>\n";
@@ -111,7 +105,7 @@ std::string error_chart_html(const ReportRun& run) {
   for (const auto& [label, count] : bars) {
     const double width = 100.0 * static_cast<double>(count) / static_cast<double>(most);
     html += "<div class=\"bar-row\"><span>" + escape_html(label) + "</span><div><div class=\"bar" +
-            (count == 0 ? " zero" : "") + "\" style=\"width:" + fixed(width, 1) + "%\"></div></div><span class=\"count\">" +
+            (count == 0 ? " zero" : "") + "\" style=\"width:" + fixed_text(width, 1) + "%\"></div></div><span class=\"count\">" +
             std::to_string(count) + "</span></div>\n";
   }
   html += "</div>\n<p class=\"muted\">" + escape_html(cat(s.failures, " failed subtasks of ",
@@ -175,7 +169,7 @@ std::string subtask_table_html(const ReportRun& run) {
     html += "<td>" + escape_html(modality) + "</td><td>" + escape_html(r.category) + "</td>";
     html += std::string("<td data-sort=\"") + (r.success ? "1" : "0") + "\">" +
             (r.success ? "<span class=\"ok\">yes</span>" : "<span class=\"bad\">no</span>") + "</td>";
-    html += "<td class=\"num\" data-sort=\"" + fixed(r.spl, 6) + "\">" + fixed(100.0 * r.spl, 1) + "</td>";
+    html += "<td class=\"num\" data-sort=\"" + fixed_text(r.spl, 6) + "\">" + fixed_text(100.0 * r.spl, 1) + "</td>";
     html += "<td>" + (r.success ? std::string("--") : escape_html(error_label(error))) + "</td>";
     html += "<td class=\"num\">" + std::to_string(r.high_level_steps) + "</td></tr>\n";
   }

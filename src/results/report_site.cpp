@@ -5,6 +5,7 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/results/report_assets.hpp"
+#include "stegnav/results/result_reader.hpp"
 #include "stegnav/results/report_files.hpp"
 #include "stegnav/results/report_html.hpp"
 #include "stegnav/results/report_index.hpp"
@@ -20,10 +21,8 @@ namespace fs = std::filesystem;
 
 constexpr const char* kTablesFolder = "tables";
 
-std::string folder_name(const std::string& folder) {
-  fs::path path(folder);
-  if (path.filename().empty()) path = path.parent_path();
-  const std::string name = safe_file_name(path.filename().string());
+std::string site_folder_name(const std::string& folder) {
+  const std::string name = safe_file_name(run_folder_name(folder));
   // names the site itself uses are taken by its own files
   return name == "assets" || name == kTablesFolder || name == "index.html" ? name + "_run" : name;
 }
@@ -60,8 +59,8 @@ ReportOutput write_report(const std::vector<std::string>& run_dirs, const std::s
   std::vector<ReportRun> runs;
   std::set<std::string> names;
   for (const std::string& dir : run_dirs) {
-    std::string name = folder_name(dir);
-    for (int n = 2; !names.insert(name).second; ++n) name = cat(folder_name(dir), "_", n);
+    std::string name = site_folder_name(dir);
+    for (int n = 2; !names.insert(name).second; ++n) name = cat(site_folder_name(dir), "_", n);
     runs.push_back(load_report_run(dir, name));
   }
   {

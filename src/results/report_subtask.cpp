@@ -17,12 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string fixed(double value, int decimals) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.*f", decimals, value);
-  return text;
-}
-
 // a field as text whatever its type; "" when missing or null
 std::string text_of(const json& j, const char* key) {
   const auto found = j.find(key);
@@ -32,11 +26,11 @@ std::string text_of(const json& j, const char* key) {
 
 std::string point_text(const json& p) {
   if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) return p.dump();
-  return "(" + fixed(p[0].get<double>(), 2) + ", " + fixed(p[1].get<double>(), 2) + ", " + fixed(p[2].get<double>(), 2) +
+  return "(" + fixed_text(p[0].get<double>(), 2) + ", " + fixed_text(p[1].get<double>(), 2) + ", " + fixed_text(p[2].get<double>(), 2) +
          ")";
 }
 
-std::string fact(const std::string& name, const std::string& value_html) {
+std::string fact_html(const std::string& name, const std::string& value_html) {
   return "<dt>" + escape_html(name) + "</dt><dd>" + value_html + "</dd>\n";
 }
 
@@ -51,21 +45,21 @@ std::string outcome_html(const SubtaskResult& r) {
 
 std::string result_html(const SubtaskResult& r, const json* trace) {
   std::string html = "<dl class=\"facts\">\n";
-  html += fact("outcome", outcome_html(r));
-  if (!r.failure_reason.empty()) html += fact("why", escape_html(r.failure_reason));
-  if (trace) html += fact("stop reason", escape_html(text_of(*trace, "stop_reason")));
-  html += fact("called stop", r.record.called_stop ? "yes" : "no");
-  html += fact("SPL", fixed(r.spl, 3));
-  html += fact("start to goal (geodesic)", fixed(r.record.d0_m, 2) + " m");
-  html += fact("path walked", fixed(r.record.path_length_m, 2) + " m");
-  html += fact("stop to goal (geodesic)", std::isfinite(r.record.stop_distance_m)
-                                              ? fixed(r.record.stop_distance_m, 2) + " m"
+  html += fact_html("outcome", outcome_html(r));
+  if (!r.failure_reason.empty()) html += fact_html("why", escape_html(r.failure_reason));
+  if (trace) html += fact_html("stop reason", escape_html(text_of(*trace, "stop_reason")));
+  html += fact_html("called stop", r.record.called_stop ? "yes" : "no");
+  html += fact_html("SPL", fixed_text(r.spl, 3));
+  html += fact_html("start to goal (geodesic)", fixed_text(r.record.d0_m, 2) + " m");
+  html += fact_html("path walked", fixed_text(r.record.path_length_m, 2) + " m");
+  html += fact_html("stop to goal (geodesic)", std::isfinite(r.record.stop_distance_m)
+                                              ? fixed_text(r.record.stop_distance_m, 2) + " m"
                                               : std::string("unreachable"));
-  html += fact("actions, high-level steps", cat(r.record.steps, ", ", r.high_level_steps));
-  html += fact("VLM", escape_html(cat(r.vlm_calls, " calls, ", r.tokens(), " tokens, ", r.vlm_retries, " retries, ",
+  html += fact_html("actions, high-level steps", cat(r.record.steps, ", ", r.high_level_steps));
+  html += fact_html("VLM", escape_html(cat(r.vlm_calls, " calls, ", r.tokens(), " tokens, ", r.vlm_retries, " retries, ",
                                       r.vlm_fallbacks, " fallbacks")));
-  if (trace && trace->contains("targets")) html += fact("target instances", escape_html(trace->at("targets").dump()));
-  html += fact("time", fixed(r.wall_seconds, 2) + " s");
+  if (trace && trace->contains("targets")) html += fact_html("target instances", escape_html(trace->at("targets").dump()));
+  html += fact_html("time", fixed_text(r.wall_seconds, 2) + " s");
   return html + "</dl>\n";
 }
 
@@ -183,12 +177,12 @@ std::string decision_html(const ReportRun& run, const json& d, size_t number, Re
   html += "<h3>Decision " + std::to_string(number) + ": " + escape_html(text_of(d, "goal")) + " <span class=\"badge\">" +
           escape_html(text_of(d, "goal_kind")) + "</span> <span class=\"badge\">" + escape_html(text_of(d, "outcome")) +
           "</span></h3>\n<dl class=\"facts\">\n";
-  if (!text_of(d, "goal_category").empty()) html += fact("chosen node's label", escape_html(text_of(d, "goal_category")));
-  if (d.contains("goal_position")) html += fact("goal position", escape_html(point_text(d.at("goal_position"))));
-  html += fact("ground truth", ground_truth_html(d));
-  html += fact("walked", escape_html(cat(fixed(d.value("travelled_m", 0.0), 2), " m in ", d.value("actions", 0),
+  if (!text_of(d, "goal_category").empty()) html += fact_html("chosen node's label", escape_html(text_of(d, "goal_category")));
+  if (d.contains("goal_position")) html += fact_html("goal position", escape_html(point_text(d.at("goal_position"))));
+  html += fact_html("ground truth", ground_truth_html(d));
+  html += fact_html("walked", escape_html(cat(fixed_text(d.value("travelled_m", 0.0), 2), " m in ", d.value("actions", 0),
                                          " actions")));
-  html += fact("path", path_html(d));
+  html += fact_html("path", path_html(d));
   html += "</dl>\n";
   const auto prompts = d.find("prompts");
   if (prompts != d.end() && prompts->is_array()) {
@@ -209,7 +203,7 @@ std::string glance_html(const json& decisions) {
     html += "<tr><td><a href=\"#decision-" + std::to_string(i + 1) + "\">" + std::to_string(i + 1) + "</a></td><td>" +
             escape_html(text_of(d, "goal")) + "</td><td>" + escape_html(text_of(d, "goal_kind")) + "</td><td>" +
             escape_html(text_of(d, "outcome")) + "</td><td>" + ground_truth_html(d) + "</td><td class=\"num\">" +
-            fixed(d.value("travelled_m", 0.0), 2) + "</td><td class=\"num\">" + std::to_string(calls) + "</td></tr>\n";
+            fixed_text(d.value("travelled_m", 0.0), 2) + "</td><td class=\"num\">" + std::to_string(calls) + "</td></tr>\n";
   }
   return html + "</tbody>\n</table>\n";
 }

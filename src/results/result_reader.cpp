@@ -1,5 +1,6 @@
 #include "stegnav/results/result_reader.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -59,6 +60,12 @@ JsonLines read_json_lines(const std::string& path) {
     out.values.push_back(std::move(value));
   }
   return out;
+}
+
+std::string run_folder_name(const std::string& run_dir) {
+  std::filesystem::path path(run_dir);
+  if (path.filename().empty()) path = path.parent_path();
+  return path.filename().string();
 }
 
 RunResults read_run_results(const std::string& run_dir) {

@@ -84,15 +84,9 @@ std::string run_conditions(const std::vector<TableRun>& runs) {
   return cat("Runs: profile ", join(profiles), "; protocol ", join(protocols), ".");
 }
 
-std::string folder_name(const std::string& folder) {
-  std::filesystem::path path(folder);
-  if (path.filename().empty()) path = path.parent_path();
-  return path.filename().string();
-}
-
 // the sweep config a run is, by its ablation or its folder's name; -1 if none
 int sweep_position(const TableRun& run) {
-  for (const std::string& name : {run.manifest.ablation, run.label, folder_name(run.folder)}) {
+  for (const std::string& name : {run.manifest.ablation, run.label, run_folder_name(run.folder)}) {
     Components components;
     try {
       components = parse_components(name);
@@ -137,7 +131,7 @@ TableRun load_table_run(const std::string& run_dir) {
     // the oracle sees ground truth: an upper bound, never a method
     if (run.manifest.agent == "oracle") run.label = "oracle (ground truth, upper bound)";
   } else {
-    run.label = folder_name(run_dir);
+    run.label = run_folder_name(run_dir);
   }
   return run;
 }
@@ -146,7 +140,7 @@ void disambiguate_labels(std::vector<TableRun>* runs) {
   std::map<std::string, int> uses;
   for (const TableRun& run : *runs) ++uses[run.label];
   for (TableRun& run : *runs) {
-    if (uses[run.label] > 1) run.label += " [" + folder_name(run.folder) + "]";
+    if (uses[run.label] > 1) run.label += " [" + run_folder_name(run.folder) + "]";
   }
 }
 
@@ -159,7 +153,7 @@ Table main_results_table(const std::vector<TableRun>& runs) {
   table.groups = {{"", 1}, {"", 1}, {"", 1}, {"Overall", 2}, {"Object", 2}, {"Language", 2}, {"Image", 2}};
   table.columns = {"Method", "Source", "Training-free", "SR", "SPL", "SR", "SPL", "SR", "SPL", "SR", "SPL"};
   for (const TableRun& run : runs) {
-    std::vector<Cell> row = {Cell::of(run.label), Cell::of(folder_name(run.folder)), Cell::mark(true)};
+    std::vector<Cell> row = {Cell::of(run.label), Cell::of(run_folder_name(run.folder)), Cell::mark(true)};
     add_scores(&row, run.summary.metrics.subtask_mean);
     for (dataset::Modality m : dataset::kModalities) add_scores(&row, modality_scores(run.summary, m));
     table.rows.push_back(row);
@@ -180,8 +174,8 @@ Table objectnav_table(const std::vector<TableRun>& runs) {
                       " The last rows are the paper's STEGNav on HM3Dv1 and HM3Dv2, as reported.");
   table.columns = {"Method", "Source", "Training-free", "Split", "SR", "SPL"};
   for (const TableRun& run : runs) {
-    std::vector<Cell> row = {Cell::of(run.label), Cell::of(folder_name(run.folder)), Cell::mark(true),
-                             Cell::of(run.manifest.episodes_dir.empty() ? kNone : folder_name(run.manifest.episodes_dir))};
+    std::vector<Cell> row = {Cell::of(run.label), Cell::of(run_folder_name(run.folder)), Cell::mark(true),
+                             Cell::of(run.manifest.episodes_dir.empty() ? kNone : run_folder_name(run.manifest.episodes_dir))};
     add_scores(&row, run.summary.metrics.subtask_mean);
     table.rows.push_back(row);
   }

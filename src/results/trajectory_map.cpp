@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 const cv::Scalar kWhite(255, 255, 255), kFloor(225, 225, 225), kInk(20, 20, 20);
 const cv::Scalar kPath(220, 60, 20), kStart(40, 170, 40), kFrontier(0, 140, 255), kObject(160, 40, 150);
 const cv::Scalar kTarget(0, 0, 230), kStop(0, 0, 0);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr int kMapFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr int kTitleHeight_px = 46, kLegendHeight_px = 24, kMinWidth_px = 560;
 constexpr double kLevelWindow_m = 0.5;  // floors this close to the walked level are drawn
 
@@ -175,16 +175,16 @@ void draw_goal(cv::Mat& image, const TraceSubtask::Goal& goal, cv::Point c) {
                                             c + cv::Point(-6, 0)};
     cv::polylines(image, diamond, true, kObject, 2, cv::LINE_AA);
   }
-  cv::putText(image, std::to_string(goal.number), c + cv::Point(7, -6), kFont, 0.4, kInk, 1, cv::LINE_AA);
+  cv::putText(image, std::to_string(goal.number), c + cv::Point(7, -6), kMapFont, 0.4, kInk, 1, cv::LINE_AA);
 }
 
 void draw_legend(cv::Mat& image) {
   int x = 8;
   const int y = image.rows - kLegendHeight_px / 2;
   const auto label = [&](const std::string& text) {
-    cv::putText(image, text, {x + 10, y + 4}, kFont, 0.38, kInk, 1, cv::LINE_AA);
+    cv::putText(image, text, {x + 10, y + 4}, kMapFont, 0.38, kInk, 1, cv::LINE_AA);
     int baseline = 0;
-    x += 10 + cv::getTextSize(text, kFont, 0.38, 1, &baseline).width + 14;
+    x += 10 + cv::getTextSize(text, kMapFont, 0.38, 1, &baseline).width + 14;
   };
   cv::line(image, {x - 4, y}, {x + 6, y}, kPath, 2, cv::LINE_AA);
   label("path");
@@ -269,8 +269,8 @@ RgbImage draw_trajectory_map(const MapScene& scene, const nlohmann::json& trace_
   if (!walk.empty()) cv::circle(image, walk.back(), 8, kStop, 2, cv::LINE_AA);
 
   cv::rectangle(image, {0, 0}, {frame.width_px - 1, kTitleHeight_px - 1}, kWhite, cv::FILLED);
-  cv::putText(image, title_line_1(result), {8, 18}, kFont, 0.45, kInk, 1, cv::LINE_AA);
-  cv::putText(image, title_line_2(result, s), {8, 38}, kFont, 0.45, kInk, 1, cv::LINE_AA);
+  cv::putText(image, title_line_1(result), {8, 18}, kMapFont, 0.45, kInk, 1, cv::LINE_AA);
+  cv::putText(image, title_line_2(result, s), {8, 38}, kMapFont, 0.45, kInk, 1, cv::LINE_AA);
   cv::rectangle(image, {0, frame.height_px - kLegendHeight_px}, {frame.width_px - 1, frame.height_px - 1}, kWhite,
                 cv::FILLED);
   draw_legend(image);
@@ -286,12 +286,6 @@ std::string trace_stem(const std::string& scene_id, const std::string& episode_i
     if (c == '/' || c == ' ') c = '_';
   }
   return name;
-}
-
-std::string folder_name(const std::string& folder) {
-  fs::path path(folder);
-  if (path.filename().empty()) path = path.parent_path();
-  return path.filename().string();
 }
 
 // the "nav" section of a run's config, null when it has none
@@ -351,8 +345,8 @@ TrajectoryMapsOutput write_trajectory_maps(const std::vector<std::string>& run_d
   MapSceneCache cache;
   std::set<std::string> used;
   for (const std::string& run_dir : run_dirs) {
-    std::string name = folder_name(run_dir);
-    for (int n = 2; !used.insert(name).second; ++n) name = cat(folder_name(run_dir), "_", n);
+    std::string name = run_folder_name(run_dir);
+    for (int n = 2; !used.insert(name).second; ++n) name = cat(run_folder_name(run_dir), "_", n);
     std::set<std::string> problems;
     try {
       const std::vector<std::string> files =

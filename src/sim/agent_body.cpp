@@ -9,19 +9,19 @@ namespace {
 
 constexpr double kStartTolerance_m = 0.5;
 
-void require(bool ok, const char* field, double value, const char* range) {
+void require_body(bool ok, const char* field, double value, const char* range) {
   if (!ok) throw Error(cat("body.", field, " = ", value, ": must be in ", range));
 }
 
 }  // namespace
 
 void AgentBodyConfig::validate() const {
-  require(forward_step_m > 0.0 && forward_step_m <= 10.0, "forward_step_m", forward_step_m, "(0, 10]");
-  require(turn_deg > 0.0 && turn_deg <= 180.0, "turn_deg", turn_deg, "(0, 180]");
-  require(tilt_deg > 0.0 && tilt_deg <= 90.0, "tilt_deg", tilt_deg, "(0, 90]");
-  require(sensor_height_m >= 0.0 && sensor_height_m <= 10.0, "sensor_height_m", sensor_height_m, "[0, 10]");
-  require(min_pitch_deg >= -90.0 && min_pitch_deg <= 0.0, "min_pitch_deg", min_pitch_deg, "[-90, 0]");
-  require(max_pitch_deg >= 0.0 && max_pitch_deg <= 90.0, "max_pitch_deg", max_pitch_deg, "[0, 90]");
+  require_body(forward_step_m > 0.0 && forward_step_m <= 10.0, "forward_step_m", forward_step_m, "(0, 10]");
+  require_body(turn_deg > 0.0 && turn_deg <= 180.0, "turn_deg", turn_deg, "(0, 180]");
+  require_body(tilt_deg > 0.0 && tilt_deg <= 90.0, "tilt_deg", tilt_deg, "(0, 90]");
+  require_body(sensor_height_m >= 0.0 && sensor_height_m <= 10.0, "sensor_height_m", sensor_height_m, "[0, 10]");
+  require_body(min_pitch_deg >= -90.0 && min_pitch_deg <= 0.0, "min_pitch_deg", min_pitch_deg, "[-90, 0]");
+  require_body(max_pitch_deg >= 0.0 && max_pitch_deg <= 90.0, "max_pitch_deg", max_pitch_deg, "[0, 90]");
 }
 
 AgentBody::AgentBody(const NavGrid& grid, AgentBodyConfig config, AgentState start)

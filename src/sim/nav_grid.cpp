@@ -10,21 +10,21 @@
 namespace stegnav::sim {
 namespace {
 
-void require(bool ok, const char* field, double value, const char* range) {
+void require_nav(bool ok, const char* field, double value, const char* range) {
   if (!ok) throw Error(cat("nav.", field, " = ", value, ": must be in ", range));
 }
 
 }  // namespace
 
 void NavGridConfig::validate() const {
-  require(cell_size_m > 0.0 && cell_size_m <= 1.0, "cell_size_m", cell_size_m, "(0, 1]");
-  require(agent_radius_m >= 0.0 && agent_radius_m <= 5.0, "agent_radius_m", agent_radius_m, "[0, 5]");
-  require(agent_height_m > 0.0 && agent_height_m <= 10.0, "agent_height_m", agent_height_m, "(0, 10]");
+  require_nav(cell_size_m > 0.0 && cell_size_m <= 1.0, "cell_size_m", cell_size_m, "(0, 1]");
+  require_nav(agent_radius_m >= 0.0 && agent_radius_m <= 5.0, "agent_radius_m", agent_radius_m, "[0, 5]");
+  require_nav(agent_height_m > 0.0 && agent_height_m <= 10.0, "agent_height_m", agent_height_m, "(0, 10]");
   if (!(max_climb_m >= 0.0 && max_climb_m < 0.5 * agent_height_m)) {
     throw Error(cat("nav.max_climb_m = ", max_climb_m, ": must be in [0, agent_height_m / 2) = [0, ",
                     0.5 * agent_height_m, ")"));
   }
-  require(max_slope_deg >= 0.0 && max_slope_deg < 90.0, "max_slope_deg", max_slope_deg, "[0, 90)");
+  require_nav(max_slope_deg >= 0.0 && max_slope_deg < 90.0, "max_slope_deg", max_slope_deg, "[0, 90)");
 }
 
 bool NavGrid::column_at(const Vec3f& p_m, int* column_x, int* column_z) const {

@@ -10,6 +10,7 @@
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/version.hpp"
 #include "stegnav/vlm/retry_policy.hpp"
+#include "reply_text.hpp"
 
 namespace stegnav::vlm::detail {
 namespace {
@@ -31,12 +32,6 @@ struct HeaderState {
   std::optional<double> retry_after_ms;     // from "Retry-After"
   std::optional<double> retry_after_ms_hdr;  // from "retry-after-ms" (preferred)
 };
-
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
 
 // Reads the two retry headers; a new status line (after a 100 Continue or a
 // redirect) starts over.

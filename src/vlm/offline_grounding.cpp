@@ -11,7 +11,6 @@
 namespace stegnav::vlm::offline {
 namespace {
 
-double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 std::string spoken(std::string category) {
   std::replace(category.begin(), category.end(), '_', ' ');

@@ -7,7 +7,7 @@
 namespace stegnav::vlm::offline {
 namespace {
 
-struct Goal {
+struct IdentityGoal {
   QuestionFacts query;
   DescriptionFacts facts;
   const RgbImage* image = nullptr;
@@ -17,20 +17,20 @@ struct Goal {
 
 std::string answer_identity(const PromptText& prompt, const Context& context) {
   const OfflineIdentityWeights& w = context.config.identity;
-  std::vector<Goal> goals;
+  std::vector<IdentityGoal> goals;
   const std::set<std::string> categories = context.categories();
   for (size_t i = 0; i < prompt.lines.size(); ++i) {
     const auto text = after(prompt.lines[i], "Description:");
     if (!text) continue;
-    Goal goal;
+    IdentityGoal goal;
     goal.query = read_question(*text, categories);
     goal.facts = read_description(goal.query.description, context.priors.colour_names());
     goal.image = prompt.image_after(i);
     goals.push_back(goal);
   }
   if (goals.size() != 2) return "I cannot tell: the request does not give two goals.";
-  const Goal& a = goals[0];
-  const Goal& b = goals[1];
+  const IdentityGoal& a = goals[0];
+  const IdentityGoal& b = goals[1];
   const double jitter = context.jitter("identity");
   if (!a.query.category.empty() && !b.query.category.empty() && a.query.category != b.query.category) {
     return "No\nthe goals name different categories\n";
@@ -51,8 +51,8 @@ std::string answer_identity(const PromptText& prompt, const Context& context) {
     return "No\nthe descriptions state different facts\n";
   }
   // an image and a description: the description's colour against the image
-  const Goal* image = a.image != nullptr ? &a : (b.image != nullptr ? &b : nullptr);
-  const Goal* text = a_text ? &a : (b_text ? &b : nullptr);
+  const IdentityGoal* image = a.image != nullptr ? &a : (b.image != nullptr ? &b : nullptr);
+  const IdentityGoal* text = a_text ? &a : (b_text ? &b : nullptr);
   if (image != nullptr && text != nullptr && !text->facts.colour.empty()) {
     const ColourReading reading = read_colour(*image->image, context.priors, context.config.centre_fraction);
     const double share = reading.share_of(text->facts.colour) + jitter;

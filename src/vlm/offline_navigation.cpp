@@ -15,10 +15,9 @@
 namespace stegnav::vlm::offline {
 namespace {
 
-double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 // What the navigation rules know of the query.
-struct Goal {
+struct NavigationGoal {
   std::string target;
   Modality modality = Modality::object;
   DescriptionFacts facts;
@@ -27,8 +26,8 @@ struct Goal {
   std::optional<ReferenceWindows> reference_windows;  // for object crops
 };
 
-Goal read_goal(const PromptText& prompt, const EventGraph& graph, const Context& context) {
-  Goal goal;
+NavigationGoal read_goal(const PromptText& prompt, const EventGraph& graph, const Context& context) {
+  NavigationGoal goal;
   std::string question;
   for (size_t i = 0; i < prompt.lines.size(); ++i) {
     if (const auto q = after(prompt.lines[i], "Question:")) {
@@ -63,7 +62,7 @@ std::string modality_name(Modality m) {
 }
 
 // The relevance of a target-category object before the category factor, and how it was judged.
-double object_relevance(const GraphObject& o, const EventGraph& graph, const Goal& goal, const Context& context,
+double object_relevance(const GraphObject& o, const EventGraph& graph, const NavigationGoal& goal, const Context& context,
                         std::string* how) {
   const OfflineNavigationWeights& w = context.config.navigation;
   if (goal.modality == Modality::object) {
@@ -112,7 +111,7 @@ struct Pick {
 
 // qualify: only objects at or above the relevance threshold; any_reachability:
 // also objects the graph marks unreachable (the last resort)
-std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const Context& context, bool qualify,
+std::optional<Pick> pick_object(const EventGraph& graph, const NavigationGoal& goal, const Context& context, bool qualify,
                                 bool any_reachability = false) {
   const OfflineNavigationWeights& w = context.config.navigation;
   // events that ended at each object without success (verification
@@ -156,7 +155,7 @@ std::optional<Pick> pick_object(const EventGraph& graph, const Goal& goal, const
 }
 
 // An earlier view that shows the target when no object node of its category exists.
-std::optional<Pick> pick_image(const EventGraph& graph, const Goal& goal, const Context& context) {
+std::optional<Pick> pick_image(const EventGraph& graph, const NavigationGoal& goal, const Context& context) {
   const bool represented = std::any_of(graph.objects.begin(), graph.objects.end(),
                                        [&](const GraphObject& o) { return o.category == goal.target; });
   if (represented || goal.target.empty()) return std::nullopt;
@@ -180,7 +179,7 @@ std::optional<Pick> pick_image(const EventGraph& graph, const Goal& goal, const 
   return best;
 }
 
-std::optional<Pick> pick_frontier(const EventGraph& graph, const Goal& goal, const Context& context) {
+std::optional<Pick> pick_frontier(const EventGraph& graph, const NavigationGoal& goal, const Context& context) {
   const OfflineNavigationWeights& w = context.config.navigation;
   std::set<int> recent;
   for (const GraphEvent& e : graph.events) {
@@ -234,7 +233,7 @@ std::optional<Pick> pick_frontier(const EventGraph& graph, const Goal& goal, con
 
 std::string answer_navigation(const PromptText& prompt, const Context& context) {
   const EventGraph graph = read_event_graph(prompt);
-  const Goal goal = read_goal(prompt, graph, context);
+  const NavigationGoal goal = read_goal(prompt, graph, context);
   std::optional<Pick> pick = pick_object(graph, goal, context, true);
   if (!pick) pick = pick_image(graph, goal, context);
   if (!pick) pick = pick_frontier(graph, goal, context);

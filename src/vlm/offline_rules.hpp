@@ -3,6 +3,7 @@
 // offline_prefilter.cpp, offline_grounding.cpp, offline_navigation.cpp,
 // offline_verification.cpp, offline_identity.cpp. Each reads a recognised
 // prompt and returns the reply text in its prompt's output format.
+#include <cmath>
 #include <cstdint>
 #include <set>
 #include <string>
@@ -15,6 +16,9 @@
 #include "offline_text.hpp"
 
 namespace stegnav::vlm::offline {
+
+// The logistic function, 1 / (1 + e^-x): a score's weight in (0, 1).
+inline double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 // Seeded, stateless noise: a hash of the seed, the request's text and an
 // item key, mapped to [-1, 1]. The same seed and request give the same draws.

@@ -9,15 +9,12 @@
 
 #include "stegnav/core/error.hpp"
 #include "http_transport.hpp"
+#include "stegnav/core/elapsed.hpp"
 
 namespace stegnav::vlm {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 std::string chat_endpoint(std::string base_url) {
   while (!base_url.empty() && base_url.back() == '/') base_url.pop_back();

@@ -13,6 +13,7 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/vlm/request_hash.hpp"
+#include "stegnav/core/elapsed.hpp"
 
 namespace stegnav::vlm {
 namespace {
@@ -21,10 +22,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 constexpr const char* kRecordFormat = "stegnav-vlm-cache-v1";
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Writes `text` to a temporary file beside `path` (unique per process and
 // call, so concurrent writers never share one), then renames it over `path`.

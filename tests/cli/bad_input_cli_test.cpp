@@ -31,11 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-void write_text(const std::string& path, const std::string& text) {
-  fs::create_directories(fs::path(path).parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
-
 // stderr without eval's "progress:" lines (documented in `stegnav eval --help`)
 std::vector<std::string> message_lines(const CommandResult& result) {
   std::vector<std::string> lines;

@@ -29,7 +29,7 @@ namespace stegnav::test {
 namespace {
 
 // one house and two episodes, made once for the tests of this file
-const std::string& split_root() {
+const std::string& shard_split_root() {
   static TempDir dir("stegnav-shard-cli");
   static bool made = false;
   if (!made) {
@@ -39,18 +39,18 @@ const std::string& split_root() {
   return dir.root();
 }
 
-std::string eval_command(const std::string& out, const std::string& extra = "") {
-  const std::string root = split_root();
+std::string shard_eval_command(const std::string& out, const std::string& extra = "") {
+  const std::string root = shard_split_root();
   return "eval --config configs/default.json --scenes " + shell_quote(root + "/scenes") + " --episodes " +
          shell_quote(root + "/episodes") + " --out " + shell_quote(out) + " --threads 1 --agent frontier " + extra;
 }
 
 // the whole split in one run, once for the tests of this file
 const std::string& single_run() {
-  static const std::string out = split_root() + "/single";
+  static const std::string out = shard_split_root() + "/single";
   static bool made = false;
   if (!made) {
-    const CommandResult run = stegnav_in_source(eval_command(out));
+    const CommandResult run = stegnav_in_source(shard_eval_command(out));
     INFO(run.stderr_text);
     REQUIRE(run.exit_code == 0);
     REQUIRE(read_jsonl(out + "/episodes.jsonl").size() == 2);
@@ -183,8 +183,8 @@ std::string submit_script() { return shell_quote(source_dir() + "/scripts/slurm/
 
 // submit.sh's split options for the split of this file, out into OUT
 std::string split_options(const std::string& out) {
-  return " --scenes " + shell_quote(split_root() + "/scenes") + " --episodes " +
-         shell_quote(split_root() + "/episodes") + " --out " + shell_quote(out);
+  return " --scenes " + shell_quote(shard_split_root() + "/scenes") + " --episodes " +
+         shell_quote(shard_split_root() + "/episodes") + " --out " + shell_quote(out);
 }
 
 }  // namespace
@@ -195,7 +195,7 @@ TEST_CASE("eval shard cli: two shards hold each subtask once and merge into the 
   std::map<SubtaskKey, int> shard_of;
   for (int shard = 0; shard < 2; ++shard) {
     const std::string out = dir.path("shard" + std::to_string(shard));
-    const CommandResult run = stegnav_in_source(eval_command(out, "--shard " + std::to_string(shard) + "/2"));
+    const CommandResult run = stegnav_in_source(shard_eval_command(out, "--shard " + std::to_string(shard) + "/2"));
     INFO(run.stderr_text);
     REQUIRE(run.exit_code == 0);
     const nlohmann::json manifest = nlohmann::json::parse(read_text(out + "/manifest.json"));
@@ -216,7 +216,7 @@ TEST_CASE("eval shard cli: two shards hold each subtask once and merge into the 
   for (const auto& [key, shard] : shard_of) shard_keys.insert(key);
   CHECK(shard_keys == single_keys);
   // every subtask of the split (checked so a smaller run is noticed)
-  const int split_subtasks = tiny_split_subtasks(split_root());
+  const int split_subtasks = tiny_split_subtasks(shard_split_root());
   CHECK(split_subtasks >= 10);
   CHECK(single_keys.size() == static_cast<size_t>(split_subtasks));
 
@@ -278,8 +278,8 @@ TEST_CASE("eval shard cli: scripts/slurm/submit.sh with stand-in Slurm commands 
   const auto task = [&](int index) {
     return "cd " + shell_quote(source_dir()) + " && SLURM_ARRAY_TASK_ID=" + std::to_string(index) + " bash " +
            shell_quote(script_dir + "eval_array.sbatch") + " " + shell_quote(stegnav_binary()) + " " +
-           shell_quote(out) + " 2 --config configs/default.json --scenes " + shell_quote(split_root() + "/scenes") +
-           " --episodes " + shell_quote(split_root() + "/episodes") + " --threads 1 --agent frontier";
+           shell_quote(out) + " 2 --config configs/default.json --scenes " + shell_quote(shard_split_root() + "/scenes") +
+           " --episodes " + shell_quote(shard_split_root() + "/episodes") + " --threads 1 --agent frontier";
   };
   const std::vector<std::string> before = lines_without_clock(out + "/shard-0of2/subtasks.jsonl");
   const CommandResult again = run_command(task(0));

@@ -6,8 +6,9 @@
 // lost or appear twice, and the final lines and summary must equal the
 // uninterrupted run's (everything but the clock). The frontier baseline runs
 // (no VLM: about 5 s for two episodes on an idle machine, where STEGNav with
-// the offline reasoner takes about 25 s) on four episodes of one house, on one
-// thread, so that the time a resumed run needs is known in advance. Figures: docs/hardening.md, "Kill and resume".
+// the offline reasoner takes about 25 s) on the two episodes of the shared
+// tiny split (one house), on one thread, so that the time a resumed run needs
+// is known in advance. Figures: docs/hardening.md, "Kill and resume".
 #include <catch2/catch.hpp>
 
 #include <signal.h>
@@ -54,7 +55,8 @@ std::vector<nlohmann::json> whole_jsonl_lines(const std::string& path) {
   return lines;
 }
 
-constexpr size_t kEpisodes = 4;  // in the one house
+// in the one house: the shared tiny split's two episodes, so nothing is generated here
+constexpr size_t kEpisodes = 2;
 
 }  // namespace
 

@@ -12,23 +12,10 @@
 #include "stegnav/sim/geodesic.hpp"
 #include "stegnav/sim/renderer.hpp"
 
+#include "mapping/grid_fixtures.hpp"
+
 namespace stegnav::mapping {
 namespace {
-
-// A cols x rows grid at 0.1 m, origin (0, 0), every cell `fill`.
-OccupancyGrid2D filled(int cols, int rows, Cell fill = Cell::free) {
-  OccupancyGrid2D grid(cols, rows, 0.1f, 0.0f, 0.0f);
-  std::fill(grid.cells().begin(), grid.cells().end(), fill);
-  return grid;
-}
-
-void set_block(OccupancyGrid2D* grid, int col0, int col1, int row0, int row1, Cell value) {
-  for (int row = row0; row <= row1; ++row) {
-    for (int col = col0; col <= col1; ++col) grid->set(CellIndex{col, row}, value);
-  }
-}
-
-Vec2f center(int col, int row) { return Vec2f(0.1f * col + 0.05f, 0.1f * row + 0.05f); }
 
 double polyline_m(const std::vector<Vec2f>& path) {
   double length = 0.0;

@@ -20,7 +20,7 @@
 namespace stegnav::mapping {
 namespace {
 
-const std::string kPriors = std::string(STEGNAV_SOURCE_DIR) + "/configs/priors/room_categories.json";
+const std::string kMeasurePriors = std::string(STEGNAV_SOURCE_DIR) + "/configs/priors/room_categories.json";
 
 // navigable points of the largest island at least spacing_m apart (greedy, in node order)
 std::vector<Vec3f> spread_poses(const sim::NavGrid& grid, float spacing_m) {
@@ -158,7 +158,7 @@ TEST_CASE("scene graph node precision and recall on generated houses", "[.][mapp
   config.plan.max_rooms = 5;
   config.plan.max_area_m2 = 90;
   const scene::FurnitureCatalog catalog = scene::make_generator_catalog(config);
-  const RoomPriors priors = read_room_priors_file(kPriors);
+  const RoomPriors priors = read_room_priors_file(kMeasurePriors);
   Counts counts;
   RoomCounts room_counts;
   double integrate_s = 0.0;

@@ -10,7 +10,7 @@
 namespace stegnav::perception {
 namespace {
 
-AppearanceEncoderConfig parse(const std::string& text) {
+AppearanceEncoderConfig parse_encoder_config(const std::string& text) {
   const nlohmann::json json = nlohmann::json::parse(text);
   return read_appearance_encoder_config(JsonFields(json, "run.json", "appearance"));
 }
@@ -18,7 +18,7 @@ AppearanceEncoderConfig parse(const std::string& text) {
 }  // namespace
 
 TEST_CASE("appearance encoder config chooses pixels by default", "[perception]") {
-  const AppearanceEncoderConfig defaults = parse("{}");
+  const AppearanceEncoderConfig defaults = parse_encoder_config("{}");
   CHECK(defaults.encoder == AppearanceEncoderKind::pixels);
   const std::unique_ptr<AppearanceEncoder> encoder = make_appearance_encoder(defaults);
   CHECK(encoder->name() == "pixels");
@@ -32,7 +32,7 @@ TEST_CASE("appearance encoder config chooses pixels by default", "[perception]")
   CHECK(encoder->encode(image, box, nullptr) == compute_appearance(image, box, nullptr));
   CHECK(encoder->encode_image(image) == compute_appearance(image));
 
-  const AppearanceEncoderConfig custom = parse(R"({"encoder": "pixels", "pixels": {"hue_bins": 6, "cells": 2}})");
+  const AppearanceEncoderConfig custom = parse_encoder_config(R"({"encoder": "pixels", "pixels": {"hue_bins": 6, "cells": 2}})");
   CHECK(custom.pixels.hue_bins == 6);
   CHECK(custom.pixels.cells == 2);
   CHECK(custom.pixels.orientations == AppearanceConfig{}.orientations);
@@ -40,20 +40,20 @@ TEST_CASE("appearance encoder config chooses pixels by default", "[perception]")
 }
 
 TEST_CASE("appearance encoder config errors name the field", "[perception]") {
-  CHECK_THROWS_WITH(parse(R"({"encoder": "sift"})"),
+  CHECK_THROWS_WITH(parse_encoder_config(R"({"encoder": "sift"})"),
                     "run.json: appearance.encoder = \"sift\": must be \"pixels\" or \"clip\"");
-  CHECK_THROWS_WITH(parse(R"({"encoders": "clip"})"), "run.json: appearance.encoders: unknown field");
-  CHECK_THROWS_WITH(parse(R"({"pixels": {"hue_bins": 0}})"), "run.json: appearance.pixels.hue_bins = 0: must be >= 1");
-  CHECK_THROWS_WITH(parse(R"({"pixels": {"bins": 3}})"), "run.json: appearance.pixels.bins: unknown field");
-  CHECK_THROWS_WITH(parse(R"({"encoder": "clip"})"), "run.json: appearance.clip: model_path: required");
+  CHECK_THROWS_WITH(parse_encoder_config(R"({"encoders": "clip"})"), "run.json: appearance.encoders: unknown field");
+  CHECK_THROWS_WITH(parse_encoder_config(R"({"pixels": {"hue_bins": 0}})"), "run.json: appearance.pixels.hue_bins = 0: must be >= 1");
+  CHECK_THROWS_WITH(parse_encoder_config(R"({"pixels": {"bins": 3}})"), "run.json: appearance.pixels.bins: unknown field");
+  CHECK_THROWS_WITH(parse_encoder_config(R"({"encoder": "clip"})"), "run.json: appearance.clip: model_path: required");
   // a clip section is checked while the encoder is still "pixels"
-  CHECK_THROWS_WITH(parse(R"({"clip": {"model_path": "c.onnx", "input_px": 224}})"),
+  CHECK_THROWS_WITH(parse_encoder_config(R"({"clip": {"model_path": "c.onnx", "input_px": 224}})"),
                     "run.json: appearance.clip.input_px: unknown field");
 }
 
 TEST_CASE("appearance encoder config makes a clip encoder from its model", "[perception]") {
   test::TempDir dir;
-  CHECK_THROWS_WITH(make_appearance_encoder(parse(cat(R"({"encoder": "clip", "clip": {"model_path": ")",
+  CHECK_THROWS_WITH(make_appearance_encoder(parse_encoder_config(cat(R"({"encoder": "clip", "clip": {"model_path": ")",
                                                       dir.path("none.onnx"), "\"}}"))),
                     dir.path("none.onnx") + ": clip encoder: no such file");
   const test::TinyModel model = test::make_tiny_onnx("encoder", dir.path("encoder.onnx"));
@@ -62,7 +62,7 @@ TEST_CASE("appearance encoder config makes a clip encoder from its model", "[per
     return;
   }
   const std::unique_ptr<AppearanceEncoder> encoder =
-      make_appearance_encoder(parse(cat(R"({"encoder": "clip", "clip": {"model_path": ")", model.path, "\"}}")));
+      make_appearance_encoder(parse_encoder_config(cat(R"({"encoder": "clip", "clip": {"model_path": ")", model.path, "\"}}")));
   CHECK(encoder->name() == "clip");
   CHECK(encoder->feature_size() == 4);
 }

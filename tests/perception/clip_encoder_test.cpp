@@ -56,7 +56,7 @@ void check_feature(const AppearanceFeature& feature, const std::vector<double>& 
     return;                                                          \
   }
 
-ClipEncoderConfig tiny_config(const std::string& model) {
+ClipEncoderConfig tiny_clip_config(const std::string& model) {
   ClipEncoderConfig config;
   config.model_path = model;
   return config;
@@ -67,7 +67,7 @@ ClipEncoderConfig tiny_config(const std::string& model) {
 TEST_CASE("clip encoder output matches the tiny model computed by hand", "[perception]") {
   test::TempDir dir;
   STEGNAV_TINY_ENCODER(model, dir.path("encoder.onnx"));
-  ClipEncoder encoder(tiny_config(model.path));
+  ClipEncoder encoder(tiny_clip_config(model.path));
   CHECK(encoder.feature_size() == 4);
   CHECK(encoder.name() == "clip");
   const AppearanceFeature red = encoder.encode_image(uniform_image(50, 30, 220, 20, 20));
@@ -83,7 +83,7 @@ TEST_CASE("clip encoder output matches the tiny model computed by hand", "[perce
 TEST_CASE("clip encoder crops the box and blanks the pixels outside the mask", "[perception]") {
   test::TempDir dir;
   STEGNAV_TINY_ENCODER(model, dir.path("encoder.onnx"));
-  ClipEncoder encoder(tiny_config(model.path));
+  ClipEncoder encoder(tiny_clip_config(model.path));
   const std::vector<double> red = expected_feature(220, 20, 20);
   // a red square at (10, 10), side 20, in a green and in a blue surround
   RgbImage green = uniform_image(64, 48, 30, 200, 40), blue = uniform_image(64, 48, 30, 40, 200);
@@ -121,10 +121,10 @@ TEST_CASE("clip encoder crops the box and blanks the pixels outside the mask", "
 TEST_CASE("clip encoder names a missing or unreadable model file", "[perception]") {
   test::TempDir dir;
   const std::string missing = dir.path("missing.onnx");
-  CHECK_THROWS_WITH(ClipEncoder(tiny_config(missing)), missing + ": clip encoder: no such file");
+  CHECK_THROWS_WITH(ClipEncoder(tiny_clip_config(missing)), missing + ": clip encoder: no such file");
   const std::string garbage = dir.path("garbage.onnx");
   std::ofstream(garbage) << "not a model";
-  CHECK_THROWS_WITH(ClipEncoder(tiny_config(garbage)),
+  CHECK_THROWS_WITH(ClipEncoder(tiny_clip_config(garbage)),
                     Catch::StartsWith(garbage + ": clip encoder: not a readable ONNX model"));
   CHECK_THROWS_WITH(ClipEncoder(ClipEncoderConfig{}), "clip encoder: model_path: required");
 }

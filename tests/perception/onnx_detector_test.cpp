@@ -22,7 +22,7 @@ namespace {
 // above, so frame = ((input x), (input y - 16)) / 0.5.
 const std::vector<std::string> kClasses = {"chair", "sofa", "plant"};
 
-OnnxDetectorConfig tiny_config(const std::string& model) {
+OnnxDetectorConfig tiny_detector_config(const std::string& model) {
   OnnxDetectorConfig config;
   config.model_path = model;
   config.input_width_px = config.input_height_px = 64;
@@ -72,7 +72,7 @@ void check_default_detections(const std::vector<Detection>& detections) {
 TEST_CASE("onnx detector decodes the YOLOv8 layout, filters and suppresses", "[perception]") {
   test::TempDir dir;
   STEGNAV_TINY_MODEL(model, "detector", dir.path("tiny.onnx"), "--layout channels_first");
-  OnnxDetector detector(tiny_config(model.path));
+  OnnxDetector detector(tiny_detector_config(model.path));
   check_default_detections(detect_frame(&detector));
   // the same again: nothing is kept between calls
   check_default_detections(detect_frame(&detector));
@@ -81,11 +81,11 @@ TEST_CASE("onnx detector decodes the YOLOv8 layout, filters and suppresses", "[p
 TEST_CASE("onnx detector accepts the transposed layout and YOLOv8-seg outputs", "[perception]") {
   test::TempDir dir;
   STEGNAV_TINY_MODEL(transposed, "detector", dir.path("anchors_first.onnx"), "--layout anchors_first");
-  OnnxDetector anchors_first(tiny_config(transposed.path));
+  OnnxDetector anchors_first(tiny_detector_config(transposed.path));
   check_default_detections(detect_frame(&anchors_first));
   // 32 mask coefficients an anchor and a prototype output: ignored
   STEGNAV_TINY_MODEL(seg, "detector", dir.path("seg.onnx"), "--seg");
-  OnnxDetector with_prototypes(tiny_config(seg.path));
+  OnnxDetector with_prototypes(tiny_detector_config(seg.path));
   check_default_detections(detect_frame(&with_prototypes));
 }
 
@@ -93,7 +93,7 @@ TEST_CASE("onnx detector thresholds and detection limit change what is kept", "[
   test::TempDir dir;
   STEGNAV_TINY_MODEL(model, "detector", dir.path("tiny.onnx"), "");
   SECTION("a lower confidence threshold keeps the faint plant") {
-    OnnxDetectorConfig config = tiny_config(model.path);
+    OnnxDetectorConfig config = tiny_detector_config(model.path);
     config.confidence_threshold = 0.05;
     OnnxDetector detector(config);
     const std::vector<Detection> detections = detect_frame(&detector);
@@ -103,7 +103,7 @@ TEST_CASE("onnx detector thresholds and detection limit change what is kept", "[
     CHECK(detections[3].box == Box2i{72, 40, 88, 56});
   }
   SECTION("a loose NMS keeps both overlapping chairs") {
-    OnnxDetectorConfig config = tiny_config(model.path);
+    OnnxDetectorConfig config = tiny_detector_config(model.path);
     config.nms_iou_threshold = 0.7;  // their IoU is 616 / 920 = 0.67
     OnnxDetector detector(config);
     const std::vector<Detection> detections = detect_frame(&detector);
@@ -113,7 +113,7 @@ TEST_CASE("onnx detector thresholds and detection limit change what is kept", "[
     CHECK(detections[1].box == Box2i{28, 18, 60, 42});
   }
   SECTION("max_detections keeps the most confident") {
-    OnnxDetectorConfig config = tiny_config(model.path);
+    OnnxDetectorConfig config = tiny_detector_config(model.path);
     config.max_detections = 2;
     OnnxDetector detector(config);
     const std::vector<Detection> detections = detect_frame(&detector);
@@ -126,7 +126,7 @@ TEST_CASE("onnx detector thresholds and detection limit change what is kept", "[
 TEST_CASE("onnx detector maps boxes back from a stretched input", "[perception]") {
   test::TempDir dir;
   STEGNAV_TINY_MODEL(model, "detector", dir.path("tiny.onnx"), "");
-  OnnxDetectorConfig config = tiny_config(model.path);
+  OnnxDetectorConfig config = tiny_detector_config(model.path);
   config.resize = InputResize::stretch;
   OnnxDetector detector(config);
   // 128 x 64 stretched to 64 x 64: x halved, y kept
@@ -157,17 +157,17 @@ TEST_CASE("onnx detector maps boxes back from a stretched input", "[perception]"
 TEST_CASE("onnx detector names a missing or unreadable model file", "[perception]") {
   test::TempDir dir;
   const std::string missing = dir.path("missing.onnx");
-  CHECK_THROWS_WITH(OnnxDetector(tiny_config(missing)), missing + ": onnx detector: no such file");
+  CHECK_THROWS_WITH(OnnxDetector(tiny_detector_config(missing)), missing + ": onnx detector: no such file");
   const std::string garbage = dir.path("garbage.onnx");
   std::ofstream(garbage) << "not a model";
-  CHECK_THROWS_WITH(OnnxDetector(tiny_config(garbage)),
+  CHECK_THROWS_WITH(OnnxDetector(tiny_detector_config(garbage)),
                     Catch::StartsWith(garbage + ": onnx detector: not a readable ONNX model"));
 }
 
 TEST_CASE("onnx detector names both sizes when the class list does not fit the output", "[perception]") {
   test::TempDir dir;
   STEGNAV_TINY_MODEL(model, "detector", dir.path("tiny.onnx"), "");
-  OnnxDetectorConfig config = tiny_config(model.path);
+  OnnxDetectorConfig config = tiny_detector_config(model.path);
   config.class_names = {"chair", "sofa", "plant", "bed", "tv_monitor"};
   OnnxDetector detector(config);
   CHECK_THROWS_WITH(detect_frame(&detector),
@@ -176,7 +176,7 @@ TEST_CASE("onnx detector names both sizes when the class list does not fit the o
                                  "[1, 4 + classes, anchors] the model has 3 classes");
   // the seg export counts its mask coefficients apart
   STEGNAV_TINY_MODEL(seg, "detector", dir.path("seg.onnx"), "--seg");
-  config = tiny_config(seg.path);
+  config = tiny_detector_config(seg.path);
   config.class_names = {"chair", "sofa"};
   OnnxDetector seg_detector(config);
   CHECK_THROWS_WITH(detect_frame(&seg_detector),

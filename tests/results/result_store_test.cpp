@@ -8,17 +8,11 @@
 #include "results/result_fixtures.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/results/result_store.hpp"
+#include "support/eval_runs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stegnav::test {
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 size_t line_count(const std::string& path) {
   const std::string text = read_text(path);

@@ -10,14 +10,12 @@
 #include "stegnav/core/error.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
+#include "support/eval_runs.hpp"
 
 namespace stegnav::scene {
 namespace {
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+using test::write_text;
 
 std::string rules_path() { return test::source_dir() + "/configs/catalog_categories.json"; }
 

@@ -15,17 +15,14 @@
 #include "stegnav/scene/catalog.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
+#include "support/eval_runs.hpp"
 
 namespace stegnav::scene {
 namespace {
 
-namespace fs = std::filesystem;
+using test::write_text;
 
-void write_text(const std::string& path, const std::string& text) {
-  fs::create_directories(fs::path(path).parent_path());
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+namespace fs = std::filesystem;
 
 // A unit cube OBJ (no MTL: one default material) from (0, 0, 0) to `hi`.
 void write_cube_obj(const std::string& path, const Vec3f& hi) {

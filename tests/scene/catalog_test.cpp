@@ -10,17 +10,17 @@
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "support/temp_dir.hpp"
+#include "support/eval_runs.hpp"
+#include "support/mesh_builders.hpp"
 
 namespace stegnav::scene {
 namespace {
 
-namespace fs = std::filesystem;
+using test::signed_volume;
 
-void write_text(const std::string& path, const std::string& text) {
-  fs::create_directories(fs::path(path).parent_path());
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+using test::write_text;
+
+namespace fs = std::filesystem;
 
 // An OBJ box from min to max with its MTL and texture beside it: the top
 // face (+y) has material "wood" (a 4 x 4 brown texture), the others "paint"
@@ -47,18 +47,6 @@ void write_box_obj(const std::string& dir, const std::string& name, const Vec3f&
   write_text(dir + "/" + name + ".mtl",
              "newmtl paint\nKd 0.8 0.1 0.1\n\nnewmtl wood\nKd 1 1 1\nmap_Kd " + name + "_wood.png\n");
   write_rgb_png(dir + "/" + name + "_wood.png", RgbImage(4, 4, 0));
-}
-
-// Signed volume of a closed mesh (positive when its faces wind outwards).
-double signed_volume(const TriangleMesh& mesh) {
-  double volume = 0.0;
-  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const Vec3f& a = mesh.positions_m[mesh.indices[3 * t]];
-    volume +=
-        a.dot(mesh.positions_m[mesh.indices[3 * t + 1]].cross(mesh.positions_m[mesh.indices[3 * t + 2]])) /
-        6.0;
-  }
-  return volume;
 }
 
 int material_named(const TriangleMesh& mesh, const std::string& name) {

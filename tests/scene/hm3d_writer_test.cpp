@@ -15,14 +15,10 @@
 #include "stegnav/sim/scene_loader.hpp"
 #include "support/glb_inspect.hpp"
 #include "support/temp_dir.hpp"
+#include "support/scene_files.hpp"
 
 namespace stegnav::test {
 namespace {
-
-const scene::FurnitureCatalog& primitives() {
-  static const scene::FurnitureCatalog catalog = scene::make_primitive_catalog();
-  return catalog;
-}
 
 scene::GeneratorConfig six_rooms() {
   scene::GeneratorConfig config;
@@ -31,7 +27,7 @@ scene::GeneratorConfig six_rooms() {
 }
 
 scene::Hm3dScenePaths write_house(const std::string& root, std::uint64_t seed) {
-  const scene::GeneratedHouse h = scene::generate_house(seed, six_rooms(), primitives());
+  const scene::GeneratedHouse h = scene::generate_house(seed, six_rooms(), primitive_catalog());
   return scene::write_hm3d_scene(root, "val", h.name, h.house, h.info);
 }
 
@@ -76,7 +72,7 @@ TEST_CASE("hm3d writer: the same seed gives byte-identical files", "[house]") {
 
 TEST_CASE("hm3d writer: semantic.txt reads back as written", "[house]") {
   const TempDir dir;
-  const scene::GeneratedHouse h = scene::generate_house(3, six_rooms(), primitives());
+  const scene::GeneratedHouse h = scene::generate_house(3, six_rooms(), primitive_catalog());
   const scene::Hm3dScenePaths paths = scene::write_hm3d_scene(dir.root(), "val", h.name, h.house, h.info);
   const sim::SemanticAnnotations back = sim::read_semantic_txt(paths.semantic_txt);
   REQUIRE(back.objects().size() == h.house.semantics.objects().size());
@@ -92,7 +88,7 @@ TEST_CASE("hm3d writer: semantic.txt reads back as written", "[house]") {
 
 TEST_CASE("hm3d writer: the simulator loads the scene as HM3D, instance ids intact", "[house]") {
   const TempDir dir;
-  const scene::GeneratedHouse h = scene::generate_house(4, six_rooms(), primitives());
+  const scene::GeneratedHouse h = scene::generate_house(4, six_rooms(), primitive_catalog());
   const scene::Hm3dScenePaths paths = scene::write_hm3d_scene(dir.root(), "val", h.name, h.house, h.info);
   const sim::SceneAssetPtr scene = sim::load_scene(paths.glb);
   CHECK(scene->name == h.name.substr(6));

@@ -17,14 +17,10 @@
 #include "stegnav/sim/scene_loader.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
+#include "support/scene_files.hpp"
 
 namespace stegnav::test {
 namespace {
-
-const scene::FurnitureCatalog& primitives() {
-  static const scene::FurnitureCatalog catalog = scene::make_primitive_catalog();
-  return catalog;
-}
 
 scene::GeneratorConfig rooms(int count) {
   scene::GeneratorConfig config;
@@ -62,7 +58,7 @@ TEST_CASE("house generator: HM3D-style scene names from the seed", "[house]") {
 
 TEST_CASE("house generator: retries count their failures and keep the first valid layout", "[house]") {
   for (std::uint64_t seed : {0, 1, 2, 3}) {
-    const scene::GeneratedHouse h = scene::generate_house(seed, rooms(6), primitives());
+    const scene::GeneratedHouse h = scene::generate_house(seed, rooms(6), primitive_catalog());
     INFO("seed " << seed);
     CHECK(h.seed == seed);
     CHECK(h.name == scene::scene_name(seed));
@@ -76,7 +72,7 @@ TEST_CASE("house generator: retries count their failures and keep the first vali
     CHECK(h.layout.plan.rooms.size() == 6);
     CHECK(h.info.objects.size() == h.layout.objects.size());
     // the same seed: the same house
-    const scene::GeneratedHouse again = scene::generate_house(seed, rooms(6), primitives());
+    const scene::GeneratedHouse again = scene::generate_house(seed, rooms(6), primitive_catalog());
     CHECK(again.sub_seed == h.sub_seed);
     CHECK(again.house.mesh.positions_m == h.house.mesh.positions_m);
   }
@@ -87,7 +83,7 @@ TEST_CASE("house generator: no valid layout within max_attempts is an error nami
   config.max_attempts = 1;
   config.validation.view_distance_m = 0.01;  // nothing can be seen from so close
   try {
-    scene::generate_house(7, config, primitives());
+    scene::generate_house(7, config, primitive_catalog());
     FAIL("no error");
   } catch (const Error& e) {
     const std::string message = e.what();
@@ -96,12 +92,12 @@ TEST_CASE("house generator: no valid layout within max_attempts is an error nami
   }
   config = rooms(6);
   config.max_attempts = 0;
-  CHECK_THROWS_WITH(scene::generate_house(7, config, primitives()), "generator: max_attempts = 0: must be in [1, 1000]");
+  CHECK_THROWS_WITH(scene::generate_house(7, config, primitive_catalog()), "generator: max_attempts = 0: must be in [1, 1000]");
 }
 
 TEST_CASE("house generator: every object is reachable from every room", "[house]") {
   for (std::uint64_t seed : {5, 6}) {
-    const scene::GeneratedHouse h = scene::generate_house(seed, rooms(6), primitives());
+    const scene::GeneratedHouse h = scene::generate_house(seed, rooms(6), primitive_catalog());
     const sim::NavGrid& grid = *h.validation.grid;
     sim::GeodesicPlanner planner(grid);
     for (const scene::Room& room : h.layout.plan.rooms) {
@@ -120,7 +116,7 @@ TEST_CASE("house generator: every object is reachable from every room", "[house]
 
 TEST_CASE("house generator: a primitive scene loads and renders with consistent instances", "[house]") {
   const TempDir dir;
-  const scene::GeneratedHouse h = scene::generate_house(8, rooms(6), primitives());
+  const scene::GeneratedHouse h = scene::generate_house(8, rooms(6), primitive_catalog());
   const scene::Hm3dScenePaths paths = scene::write_hm3d_scene(dir.root(), "val", h.name, h.house, h.info);
   const sim::SceneAssetPtr scene = sim::load_scene(paths.glb);
   const scene::SceneInfo info = scene::read_scene_info(paths.scene_info);

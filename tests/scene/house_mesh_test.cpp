@@ -6,13 +6,13 @@
 #include <set>
 
 #include "scene/house_fixtures.hpp"
+#include "support/mesh_builders.hpp"
 
 namespace stegnav::test {
 namespace {
 
-Vec3f corner(const TriangleMesh& mesh, size_t t, int k) { return mesh.positions_m[mesh.indices[3 * t + k]]; }
 Vec3f normal(const TriangleMesh& mesh, size_t t) {
-  return (corner(mesh, t, 1) - corner(mesh, t, 0)).cross(corner(mesh, t, 2) - corner(mesh, t, 0)).normalized();
+  return (triangle_corner(mesh, t, 1) - triangle_corner(mesh, t, 0)).cross(triangle_corner(mesh, t, 2) - triangle_corner(mesh, t, 0)).normalized();
 }
 
 bool inside_any(const std::vector<scene::StructureBox>& boxes, const Vec3f& p) {
@@ -76,11 +76,11 @@ TEST_CASE("house mesh: floors face up at y = 0, ceilings face down at the wall h
     if (ceilings.count(id)) {
       ++ceiling_triangles;
       CHECK(n.y() == Approx(-1.0f));
-      CHECK(corner(house.mesh, t, 0).y() == Approx(2.7f));
+      CHECK(triangle_corner(house.mesh, t, 0).y() == Approx(2.7f));
     }
     if (floors.count(id) && n.y() > 0.5f) {
       ++floor_tops;
-      CHECK(corner(house.mesh, t, 0).y() == Approx(0.0f).margin(1e-6));
+      CHECK(triangle_corner(house.mesh, t, 0).y() == Approx(0.0f).margin(1e-6));
     }
   }
   CHECK(ceiling_triangles == 2 * layout.plan.rooms.size());  // one quad each

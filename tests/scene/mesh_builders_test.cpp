@@ -10,10 +10,9 @@
 namespace stegnav::test {
 namespace {
 
-Vec3f corner(const TriangleMesh& mesh, size_t t, int k) { return mesh.positions_m[mesh.indices[3 * t + k]]; }
 
 Vec3f face_normal(const TriangleMesh& mesh, size_t t) {
-  return (corner(mesh, t, 1) - corner(mesh, t, 0)).cross(corner(mesh, t, 2) - corner(mesh, t, 0));
+  return (triangle_corner(mesh, t, 1) - triangle_corner(mesh, t, 0)).cross(triangle_corner(mesh, t, 2) - triangle_corner(mesh, t, 0));
 }
 
 // Signed volume enclosed by triangles first .. first + count - 1 (positive
@@ -21,8 +20,8 @@ Vec3f face_normal(const TriangleMesh& mesh, size_t t) {
 double signed_volume(const TriangleMesh& mesh, size_t first, size_t count) {
   double volume = 0.0;
   for (size_t t = first; t < first + count; ++t) {
-    volume += corner(mesh, t, 0).cast<double>().dot(
-                  corner(mesh, t, 1).cast<double>().cross(corner(mesh, t, 2).cast<double>())) / 6.0;
+    volume += triangle_corner(mesh, t, 0).cast<double>().dot(
+                  triangle_corner(mesh, t, 1).cast<double>().cross(triangle_corner(mesh, t, 2).cast<double>())) / 6.0;
   }
   return volume;
 }
@@ -33,7 +32,7 @@ bool closed_and_oriented(const TriangleMesh& mesh, size_t first, size_t count) {
   std::map<std::array<float, 6>, int> edges;
   for (size_t t = first; t < first + count; ++t) {
     for (int k = 0; k < 3; ++k) {
-      const Vec3f a = corner(mesh, t, k), b = corner(mesh, t, (k + 1) % 3);
+      const Vec3f a = triangle_corner(mesh, t, k), b = triangle_corner(mesh, t, (k + 1) % 3);
       if (a == b) continue;  // degenerate edge
       ++edges[{a.x(), a.y(), a.z(), b.x(), b.y(), b.z()}];
       --edges[{b.x(), b.y(), b.z(), a.x(), a.y(), a.z()}];
@@ -58,7 +57,7 @@ TEST_CASE("mesh builders: a box is closed, outward facing, with 24 vertices", "[
   CHECK(signed_volume(mesh, 0, 12) == Approx(3.0 * 1.0 * 2.0));
   const Vec3f center(0.5f, 0.5f, 3.0f);
   for (size_t t = 0; t < 12; ++t) {
-    const Vec3f centroid = (corner(mesh, t, 0) + corner(mesh, t, 1) + corner(mesh, t, 2)) / 3.0f;
+    const Vec3f centroid = (triangle_corner(mesh, t, 0) + triangle_corner(mesh, t, 1) + triangle_corner(mesh, t, 2)) / 3.0f;
     CHECK(face_normal(mesh, t).dot(centroid - center) > 0.0f);
   }
   CHECK(mesh.bounds().min_m == Vec3f(-1, 0, 2));
@@ -100,7 +99,7 @@ TEST_CASE("mesh builders: a UV sphere is closed and outward facing", "[scene][su
   const double volume = signed_volume(mesh, 0, mesh.triangle_count());
   CHECK(volume == Approx(4.0 / 3.0 * kPi * 0.125).epsilon(0.03));
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const Vec3f centroid = (corner(mesh, t, 0) + corner(mesh, t, 1) + corner(mesh, t, 2)) / 3.0f;
+    const Vec3f centroid = (triangle_corner(mesh, t, 0) + triangle_corner(mesh, t, 1) + triangle_corner(mesh, t, 2)) / 3.0f;
     CHECK(face_normal(mesh, t).dot(centroid - Vec3f(1, 2, 3)) > 0.0f);
   }
 }
@@ -120,7 +119,7 @@ TEST_CASE("mesh builders: a room is boxes around its interior", "[scene][support
   // the floor's top face is at y = 0 facing up, under the whole interior
   bool floor_top = false;
   for (size_t t = 0; t < 12; ++t) {
-    if (face_normal(room, t).normalized().isApprox(Vec3f::UnitY()) && corner(room, t, 0).y() == 0.0f) {
+    if (face_normal(room, t).normalized().isApprox(Vec3f::UnitY()) && triangle_corner(room, t, 0).y() == 0.0f) {
       floor_top = true;
     }
   }

@@ -7,23 +7,14 @@
 #include "stegnav/scene/catalog.hpp"
 #include "stegnav/scene/color_names.hpp"
 #include "stegnav/scene/shapes.hpp"
+#include "support/mesh_builders.hpp"
 
 namespace stegnav::scene {
 namespace {
 
-constexpr float kCentimetre = 0.01f;
+using test::signed_volume;
 
-// Signed volume of a closed mesh (positive when its faces wind outwards).
-double signed_volume(const TriangleMesh& mesh) {
-  double volume = 0.0;
-  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const Vec3f& a = mesh.positions_m[mesh.indices[3 * t]];
-    const Vec3f& b = mesh.positions_m[mesh.indices[3 * t + 1]];
-    const Vec3f& c = mesh.positions_m[mesh.indices[3 * t + 2]];
-    volume += a.dot(b.cross(c)) / 6.0;
-  }
-  return volume;
-}
+constexpr float kCentimetre = 0.01f;
 
 TEST_CASE("shapes: boxes, frustums and ellipsoids are closed, outward and exactly bounded", "[catalog]") {
   TriangleMesh box;

@@ -6,14 +6,12 @@
 
 #include "stegnav/core/error.hpp"
 #include "support/temp_dir.hpp"
+#include "support/eval_runs.hpp"
 
 namespace stegnav::scene {
 namespace {
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
+using test::write_text;
 
 TEST_CASE("properties: keys, separators, comments and blank lines", "[catalog]") {
   const Properties p = Properties::parse(

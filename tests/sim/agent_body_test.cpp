@@ -10,8 +10,7 @@ namespace {
 using nav_test::grid_for;
 using nav_test::open_room;
 
-Vec3f at(float x, float y, float z) { return Vec3f(x, y, z); }
-
+using nav_test::at;
 const NavGrid& room_grid() {
   static const auto grid = grid_for(open_room(6.0f, 4.0f), "room");  // walls at x = +-3, z = +-2
   return *grid;

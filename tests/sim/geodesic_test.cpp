@@ -12,15 +12,8 @@ namespace {
 using nav_test::grid_for;
 using nav_test::open_room;
 
-Vec3f at(float x, float y, float z) { return Vec3f(x, y, z); }
-
-// A room split at x = 0 by a zero-thickness wall from z = -2 to z = 0.8
-// (doorway z in [0.8, 2]).
-TriangleMesh room_with_thin_wall() {
-  TriangleMesh mesh = open_room(6.0f, 4.0f);
-  test::add_quad(&mesh, at(0, 0, -2), at(0, 0, 0.8f), at(0, 2.5f, 0.8f), at(0, 2.5f, -2), test::kRoomWallMaterial);
-  return mesh;
-}
+using nav_test::at;
+using nav_test::room_with_thin_wall;
 
 // Shortest path of a disc of radius r from s to g around the point c (both
 // on the same side of a wall ending at c): tangent, arc, tangent.

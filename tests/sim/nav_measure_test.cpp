@@ -16,8 +16,7 @@ using nav_test::grid_for;
 using nav_test::load_via_glb;
 using nav_test::open_room;
 
-Vec3f at(float x, float y, float z) { return Vec3f(x, y, z); }
-
+using nav_test::at;
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

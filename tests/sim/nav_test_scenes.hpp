@@ -34,4 +34,14 @@ inline TriangleMesh open_room(float width_x_m, float depth_z_m, const Vec3f& off
   return mesh;
 }
 
+inline Vec3f at(float x, float y, float z) { return Vec3f(x, y, z); }
+
+// A room split at x = 0 by a zero-thickness wall (one quad, visible from both
+// sides to rays) from z = -2 to z = 0.8, leaving a doorway z in [0.8, 2].
+inline TriangleMesh room_with_thin_wall() {
+  TriangleMesh mesh = open_room(6.0f, 4.0f);
+  test::add_quad(&mesh, at(0, 0, -2), at(0, 0, 0.8f), at(0, 2.5f, 0.8f), at(0, 2.5f, -2), test::kRoomWallMaterial);
+  return mesh;
+}
+
 }  // namespace stegnav::sim::nav_test

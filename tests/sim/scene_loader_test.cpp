@@ -7,14 +7,13 @@
 #include "support/mesh_builders.hpp"
 #include "support/scene_files.hpp"
 #include "support/temp_dir.hpp"
+#include "support/eval_runs.hpp"
 
 using namespace stegnav;
 
 namespace {
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
+using test::write_text;
 
 // Two boxes of different instances standing in a room.
 TriangleMesh two_box_room() {

@@ -9,8 +9,7 @@
 namespace stegnav::sim {
 namespace {
 
-Vec3f at(float x, float y, float z) { return Vec3f(x, y, z); }
-
+using nav_test::at;
 SimulatorConfig small_camera() {
   SimulatorConfig config;
   config.camera.width_px = 33;

@@ -39,6 +39,8 @@ void write_json(const std::string& path, const nlohmann::json& value);
 
 // The whole file, byte for byte ("" when it cannot be read).
 std::string read_text(const std::string& path);
+// writes `text` to `path` (its folders made first)
+void write_text(const std::string& path, const std::string& text);
 // The non-empty lines of `text`, without their '\n'.
 std::vector<std::string> non_empty_lines(const std::string& text);
 // The non-empty lines of a .jsonl file, parsed.

@@ -161,4 +161,15 @@ TriangleMesh make_tessellated_scene(size_t min_triangles) {
   return mesh;
 }
 
+
+Vec3f triangle_corner(const TriangleMesh& mesh, size_t t, int k) { return mesh.positions_m[mesh.indices[3 * t + k]]; }
+
+double signed_volume(const TriangleMesh& mesh) {
+  double volume = 0.0;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    volume += triangle_corner(mesh, t, 0).dot(triangle_corner(mesh, t, 1).cross(triangle_corner(mesh, t, 2))) / 6.0;
+  }
+  return volume;
+}
+
 }  // namespace stegnav::test

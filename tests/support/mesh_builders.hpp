@@ -62,6 +62,12 @@ constexpr std::array<std::array<std::array<std::uint8_t, 3>, 2>, 2> kChecker = {
 // The texture image: 2 x 2 cells of cell_px x cell_px pixels each.
 RgbImage make_checker_image(int cell_px);
 
+// Corner k (0, 1, 2) of triangle t.
+Vec3f triangle_corner(const TriangleMesh& mesh, size_t t, int k);
+
+// Signed volume of a closed mesh (positive when its faces wind outwards).
+double signed_volume(const TriangleMesh& mesh);
+
 // A square of side size_m in the plane z = center.z, facing +z (towards a
 // camera at larger z looking along -z, i.e. yaw 0), with UVs so that the
 // checker image appears upright: its top-left cell (red) at the quad's

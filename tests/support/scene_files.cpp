@@ -7,6 +7,11 @@
 #include "stegnav/scene/glb_writer.hpp"
 
 namespace stegnav::test {
+
+const scene::FurnitureCatalog& primitive_catalog() {
+  static const scene::FurnitureCatalog catalog = scene::make_primitive_catalog();
+  return catalog;
+}
 namespace {
 
 Vec3f color_of(std::uint32_t rgb) {

@@ -11,9 +11,13 @@
 #include <vector>
 
 #include "stegnav/core/mesh.hpp"
+#include "stegnav/scene/catalog.hpp"
 #include "stegnav/sim/semantic_txt.hpp"
 
 namespace stegnav::test {
+
+// The built-in primitive furniture catalog, made once.
+const scene::FurnitureCatalog& primitive_catalog();
 
 // The semantic mesh of write_hm3d_scene: the render mesh's triangles in the
 // same order with the same materials (textures dropped), every triangle with

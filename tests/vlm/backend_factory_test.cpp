@@ -21,7 +21,7 @@ using stegnav::test::chat_reply;
 namespace {
 
 constexpr const char* kEnv = "STEGNAV_TEST_VLM_KEY";
-constexpr const char* kKey = "sk-factory-KNOWN-KEY";
+constexpr const char* kFactoryKey = "sk-factory-KNOWN-KEY";
 
 VlmConfig openai_config(const std::string& base_url) {
   VlmConfig config;
@@ -79,12 +79,12 @@ TEST_CASE("a bad offline priors path is an error naming the file", "[vlm][factor
 
 TEST_CASE("the key comes from the environment and is sent, not shown", "[vlm][factory]") {
   HttpTestServer server(HttpTestServer::sequence({chat_reply("Yes")}));
-  ::setenv(kEnv, kKey, 1);
+  ::setenv(kEnv, kFactoryKey, 1);
   VlmClient client = make_client(openai_config(server.base_url()));
   ::unsetenv(kEnv);
   CHECK(client.complete(samples::stop_request()).text == "Yes");
-  CHECK(server.requests().at(0).headers.at("authorization") == std::string("Bearer ") + kKey);
-  CHECK(client.backend().identity().parameters.dump().find(kKey) == std::string::npos);
+  CHECK(server.requests().at(0).headers.at("authorization") == std::string("Bearer ") + kFactoryKey);
+  CHECK(client.backend().identity().parameters.dump().find(kFactoryKey) == std::string::npos);
 }
 
 TEST_CASE("a missing key is an error naming the variable", "[vlm][factory]") {
@@ -98,10 +98,10 @@ TEST_CASE("a missing key is an error naming the variable", "[vlm][factory]") {
 
 TEST_CASE("a key file wins over the environment", "[vlm][factory]") {
   stegnav::test::TempDir dir;
-  std::ofstream(dir.path("key")) << "  " << kKey << "  \nsecond line\n";
+  std::ofstream(dir.path("key")) << "  " << kFactoryKey << "  \nsecond line\n";
   VlmConfig config = openai_config("http://127.0.0.1:9/v1");
   config.api_key_file = dir.path("key");
-  CHECK(read_api_key(config) == kKey);
+  CHECK(read_api_key(config) == kFactoryKey);
   std::ofstream(dir.path("empty")) << "\n";
   config.api_key_file = dir.path("empty");
   CHECK_THROWS_WITH(read_api_key(config), dir.path("empty") + ": the API key file's first line is empty");
@@ -118,7 +118,7 @@ TEST_CASE("replay needs no key and no network", "[vlm][factory]") {
     VlmConfig record = openai_config(base_url);
     record.cache_dir = dir.root();
     record.cache_mode = CacheMode::record;
-    ::setenv(kEnv, kKey, 1);
+    ::setenv(kEnv, kFactoryKey, 1);
     make_backend(record)->complete(samples::stop_request());
     ::unsetenv(kEnv);
   }

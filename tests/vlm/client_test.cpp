@@ -27,7 +27,7 @@ VlmClient client_for(const HttpTestServer& server) {
   return VlmClient(std::make_unique<OpenAiBackend>(options, "k"), {{"test-model", {1.0, 2.0}}});
 }
 
-const NavigationIds kIds{{3, 12}, {7}, {}};
+const NavigationIds kClientIds{{3, 12}, {7}, {}};
 
 NavigationChoice nearest_frontier() {
   NavigationChoice choice;
@@ -37,7 +37,7 @@ NavigationChoice nearest_frontier() {
 }
 
 auto navigation_parser() {
-  return [](std::string_view reply) { return parse_navigation_choice(reply, kIds); };
+  return [](std::string_view reply) { return parse_navigation_choice(reply, kClientIds); };
 }
 
 }  // namespace

@@ -36,11 +36,11 @@ VlmRequest navigation(const Graph& g, const std::string& question,
   return fill_prompt("navigation", PromptKind::navigation, fill);
 }
 
-const NavigationIds kIds{{7, 12, 13, 30, 31}, {3, 4, 5}, {1, 2}};
+const NavigationIds kNavigationIds{{7, 12, 13, 30, 31}, {3, 4, 5}, {1, 2}};
 
 NavigationChoice ask(const VlmRequest& request, std::uint64_t seed = 0) {
   OfflineReasoner reasoner(test_config(seed));
-  return parse_navigation_choice(reasoner.complete(request).text, kIds);
+  return parse_navigation_choice(reasoner.complete(request).text, kNavigationIds);
 }
 
 const std::vector<std::string> kFrontiers = {

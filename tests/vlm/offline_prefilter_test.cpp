@@ -19,7 +19,7 @@ VlmRequest prefilter(const std::string& target, const std::string& graph, int ma
   return fill_prompt("prefilter", PromptKind::category_prefilter, fill);
 }
 
-const std::set<int> kIds = {1, 2, 3, 4, 5, 6, 7, 8};
+const std::set<int> kPrefilterIds = {1, 2, 3, 4, 5, 6, 7, 8};
 const char* kGraph =
     "1: bed, bedroom, [2]\n2: nightstand, bedroom, [1]\n3: chair, living room, [4]\n4: sofa, living room, [3]\n"
     "5: stool, kitchen, []\n6: chair, dining room, [7]\n7: dining_table, dining room, [6]\n8: toilet, bathroom, []";
@@ -28,7 +28,7 @@ const char* kGraph =
 
 TEST_CASE("prefilter puts the target category first and keeps to the limit", "[vlm][offline]") {
   OfflineReasoner reasoner(test_config());
-  const std::vector<int> ids = parse_ranked_ids(reasoner.complete(prefilter("chair", kGraph, 3)).text, kIds);
+  const std::vector<int> ids = parse_ranked_ids(reasoner.complete(prefilter("chair", kGraph, 3)).text, kPrefilterIds);
   REQUIRE(ids.size() == 3);
   CHECK(std::set<int>(ids.begin(), ids.begin() + 2) == std::set<int>{3, 6});
   // then the look-alike stool or the co-occurring dining table
@@ -37,12 +37,12 @@ TEST_CASE("prefilter puts the target category first and keeps to the limit", "[v
 
 TEST_CASE("prefilter lists related nodes and leaves out unrelated ones", "[vlm][offline]") {
   OfflineReasoner reasoner(test_config());
-  const std::vector<int> ids = parse_ranked_ids(reasoner.complete(prefilter("chair", kGraph, 20)).text, kIds);
+  const std::vector<int> ids = parse_ranked_ids(reasoner.complete(prefilter("chair", kGraph, 20)).text, kPrefilterIds);
   const std::set<int> listed(ids.begin(), ids.end());
   CHECK(listed.count(5) == 1);  // stool looks like a chair
   CHECK(listed.count(7) == 1);  // chairs go with a dining table
   CHECK(listed.count(8) == 0);  // a toilet says nothing about chairs
-  CHECK(ids.size() <= kIds.size());
+  CHECK(ids.size() <= kPrefilterIds.size());
 }
 
 TEST_CASE("prefilter spreads its picks over the scene graph", "[vlm][offline]") {

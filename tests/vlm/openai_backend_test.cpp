@@ -20,7 +20,7 @@ using stegnav::test::error_reply;
 
 namespace {
 
-constexpr const char* kKey = "sk-test-SECRET-0123456789";
+constexpr const char* kBackendKey = "sk-test-SECRET-0123456789";
 
 // Fast settings: short timeouts and backoff, so every test takes well under a second.
 OpenAiOptions fast_options(const HttpTestServer& server) {
@@ -48,7 +48,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 TEST_CASE("a reply comes back with its metadata", "[vlm][http]") {
   HttpTestServer server(HttpTestServer::sequence({chat_reply("Object 3\nThe armchair is red.")}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   const VlmReply reply = backend.complete(samples::navigation_request());
   CHECK(reply.text == "Object 3\nThe armchair is red.");
   CHECK(reply.meta.backend == "openai");
@@ -65,7 +65,7 @@ TEST_CASE("a reply comes back with its metadata", "[vlm][http]") {
   REQUIRE(requests.size() == 1);
   CHECK(requests[0].method == "POST");
   CHECK(requests[0].path == "/v1/chat/completions");
-  CHECK(requests[0].headers.at("authorization") == std::string("Bearer ") + kKey);
+  CHECK(requests[0].headers.at("authorization") == std::string("Bearer ") + kBackendKey);
   CHECK(requests[0].headers.at("content-type") == "application/json");
   CHECK(backend.endpoint() == server.base_url() + "/chat/completions");
 }
@@ -77,7 +77,7 @@ TEST_CASE("the request body the server receives validates against the schema", "
     return;
   }
   HttpTestServer server(HttpTestServer::sequence({chat_reply("Yes")}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   backend.complete(samples::navigation_request());
   backend.complete(samples::stop_request());
   const auto schema = stegnav::test::JsonSchema::load(path);
@@ -92,7 +92,7 @@ TEST_CASE("429 with Retry-After waits as long as the server asks", "[vlm][http]"
   ScriptedResponse limited = error_reply(429, "Rate limit reached");
   limited.headers = {{"Retry-After", "1"}};
   HttpTestServer server(HttpTestServer::sequence({limited, chat_reply("No")}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   const auto start = std::chrono::steady_clock::now();
   const VlmReply reply = backend.complete(samples::stop_request());
   CHECK(seconds_since(start) >= 0.95);  // not the 5 ms backoff
@@ -105,7 +105,7 @@ TEST_CASE("OpenAI's retry-after-ms header is honoured too", "[vlm][http]") {
   ScriptedResponse limited = error_reply(429, "Rate limit reached");
   limited.headers = {{"retry-after-ms", "250"}, {"Retry-After", "1"}};
   HttpTestServer server(HttpTestServer::sequence({limited, chat_reply("No")}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   const auto start = std::chrono::steady_clock::now();
   backend.complete(samples::stop_request());
   const double elapsed_s = seconds_since(start);
@@ -115,7 +115,7 @@ TEST_CASE("OpenAI's retry-after-ms header is honoured too", "[vlm][http]") {
 
 TEST_CASE("500 then success is retried", "[vlm][http]") {
   HttpTestServer server(HttpTestServer::sequence({error_reply(500, "boom"), chat_reply("Frontier 7")}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   const VlmReply reply = backend.complete(samples::navigation_request());
   CHECK(reply.text == "Frontier 7");
   CHECK(reply.meta.retries == 1);
@@ -123,7 +123,7 @@ TEST_CASE("500 then success is retried", "[vlm][http]") {
 
 TEST_CASE("after the last retry the error names the endpoint and the last status", "[vlm][http]") {
   HttpTestServer server(HttpTestServer::sequence({error_reply(503, "overloaded")}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   CHECK_THROWS_WITH(backend.complete(samples::stop_request()),
                     "POST " + server.base_url() + "/chat/completions: giving up after 3 attempts; "
                     "last: HTTP 503: overloaded");
@@ -138,7 +138,7 @@ TEST_CASE("a reply slower than the timeout is a network error, retried then repo
   options.connect_timeout_ms = 100;
   options.total_timeout_ms = 150;
   options.retry.max_retries = 1;
-  OpenAiBackend backend(options, kKey);
+  OpenAiBackend backend(options, kBackendKey);
   const auto start = std::chrono::steady_clock::now();
   CHECK_THROWS_WITH(backend.complete(samples::stop_request()),
                     Catch::Contains("giving up after 2 attempts; last: network error:") &&
@@ -150,7 +150,7 @@ TEST_CASE("a slow reply within the timeout is fine", "[vlm][http]") {
   ScriptedResponse slow = chat_reply("Yes");
   slow.delay_ms = 100;
   HttpTestServer server(HttpTestServer::sequence({slow}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   CHECK(backend.complete(samples::stop_request()).text == "Yes");
 }
 
@@ -158,7 +158,7 @@ TEST_CASE("malformed JSON is an error at once, not retried", "[vlm][http]") {
   ScriptedResponse garbage;
   garbage.body = "{\"choices\": [{\"message\": ";
   HttpTestServer server(HttpTestServer::sequence({garbage}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   CHECK_THROWS_WITH(backend.complete(samples::stop_request()),
                     Catch::StartsWith("POST " + server.base_url() + "/chat/completions: malformed reply JSON"));
   CHECK(server.request_count() == 1);
@@ -167,20 +167,20 @@ TEST_CASE("malformed JSON is an error at once, not retried", "[vlm][http]") {
 TEST_CASE("a truncated body is a network error and is retried", "[vlm][http]") {
   const ScriptedResponse truncated = with_action(chat_reply("Yes"), ScriptedResponse::Action::truncate);
   HttpTestServer server(HttpTestServer::sequence({truncated, chat_reply("Yes")}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   const VlmReply reply = backend.complete(samples::stop_request());
   CHECK(reply.text == "Yes");
   CHECK(reply.meta.retries == 1);
 
   HttpTestServer always(HttpTestServer::sequence({truncated}));
-  OpenAiBackend failing(fast_options(always), kKey);
+  OpenAiBackend failing(fast_options(always), kBackendKey);
   CHECK_THROWS_WITH(failing.complete(samples::stop_request()), Catch::Contains("last: network error"));
 }
 
 TEST_CASE("a dropped connection is retried", "[vlm][http]") {
   const ScriptedResponse dropped = with_action(chat_reply("Yes"), ScriptedResponse::Action::drop);
   HttpTestServer server(HttpTestServer::sequence({dropped, dropped, chat_reply("No")}));
-  OpenAiBackend backend(fast_options(server), kKey);
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   const VlmReply reply = backend.complete(samples::stop_request());
   CHECK(reply.text == "No");
   CHECK(reply.meta.retries == 2);
@@ -197,22 +197,22 @@ TEST_CASE("a refused connection is a network error", "[vlm][http]") {
   options.retry.max_retries = 1;
   options.retry.initial_backoff_ms = 5;
   options.retry.max_backoff_ms = 5;
-  OpenAiBackend backend(options, kKey);
+  OpenAiBackend backend(options, kBackendKey);
   CHECK_THROWS_WITH(backend.complete(samples::stop_request()),
                     Catch::Contains("giving up after 2 attempts; last: network error"));
 }
 
 TEST_CASE("other 4xx fail at once, with the key masked if the server echoes it", "[vlm][http]") {
   HttpTestServer server(HttpTestServer::sequence(
-      {error_reply(401, std::string("Incorrect API key provided: ") + kKey)}));
-  OpenAiBackend backend(fast_options(server), kKey);
+      {error_reply(401, std::string("Incorrect API key provided: ") + kBackendKey)}));
+  OpenAiBackend backend(fast_options(server), kBackendKey);
   try {
     backend.complete(samples::stop_request());
     FAIL("no error");
   } catch (const Error& e) {
     const std::string message = e.what();
     CHECK(message == "POST " + server.base_url() + "/chat/completions: HTTP 401: Incorrect API key provided: ***");
-    CHECK(message.find(kKey) == std::string::npos);
+    CHECK(message.find(kBackendKey) == std::string::npos);
   }
   CHECK(server.request_count() == 1);
 }
@@ -230,7 +230,7 @@ TEST_CASE("the concurrency limit is shared by every thread using the backend", "
   HttpTestServer server(HttpTestServer::sequence({slow}));
   OpenAiOptions options = fast_options(server);
   options.concurrency = 2;
-  OpenAiBackend backend(options, kKey);
+  OpenAiBackend backend(options, kBackendKey);
   std::vector<std::thread> threads;
   std::atomic<int> answered{0};
   std::atomic<double> max_queue_ms{0.0};

@@ -7,44 +7,44 @@ using Target = NavigationChoice::Target;
 
 namespace {
 
-const NavigationIds kIds{{3, 12, 40}, {1, 7}, {0, 2}};
+const NavigationIds kParserIds{{3, 12, 40}, {1, 7}, {0, 2}};
 
 }  // namespace
 
 TEST_CASE("navigation replies name an object, a frontier or an earlier image", "[vlm][parse]") {
   NavigationChoice choice = parse_navigation_choice(
-      "Object 12\nThe red armchair in the living room matches the reference image; path cost 3.1 m.", kIds);
+      "Object 12\nThe red armchair in the living room matches the reference image; path cost 3.1 m.", kParserIds);
   CHECK(choice.target == Target::object);
   CHECK(choice.id == 12);
-  choice = parse_navigation_choice("  frontier   7  \r\n\r\nUnexplored hallway to the north.", kIds);
+  choice = parse_navigation_choice("  frontier   7  \r\n\r\nUnexplored hallway to the north.", kParserIds);
   CHECK(choice.target == Target::frontier);
   CHECK(choice.id == 7);
-  choice = parse_navigation_choice("IMAGE 2, Coffee Table.\nVisible at the left edge of image 2.", kIds);
+  choice = parse_navigation_choice("IMAGE 2, Coffee Table.\nVisible at the left edge of image 2.", kParserIds);
   CHECK(choice.target == Target::image);
   CHECK(choice.id == 2);
   CHECK(choice.category == "Coffee Table");
-  choice = parse_navigation_choice("\n\n**Object 3**\n", kIds);
+  choice = parse_navigation_choice("\n\n**Object 3**\n", kParserIds);
   CHECK(choice.id == 3);
-  choice = parse_navigation_choice("`Frontier 1`.", kIds);
+  choice = parse_navigation_choice("`Frontier 1`.", kParserIds);
   CHECK(choice.target == Target::frontier);
 }
 
 TEST_CASE("navigation replies with ids not in the prompt or garbage are rejected", "[vlm][parse]") {
-  CHECK_THROWS_WITH(parse_navigation_choice("Object 13", kIds),
+  CHECK_THROWS_WITH(parse_navigation_choice("Object 13", kParserIds),
                     "navigation reply: object 13 was not in the prompt (object ids: 3, 12, 40)");
-  CHECK_THROWS_WITH(parse_navigation_choice("Frontier 3", kIds),
+  CHECK_THROWS_WITH(parse_navigation_choice("Frontier 3", kParserIds),
                     "navigation reply: frontier 3 was not in the prompt (frontier ids: 1, 7)");
-  CHECK_THROWS_AS(parse_navigation_choice("Image 5, chair", kIds), ParseError);
-  CHECK_THROWS_WITH(parse_navigation_choice("Image 2", kIds), Catch::Contains("has no \", <CLASS>\""));
-  CHECK_THROWS_AS(parse_navigation_choice("Image 2, ", kIds), ParseError);
-  CHECK_THROWS_WITH(parse_navigation_choice("I think we should go to Object 12.", kIds),
+  CHECK_THROWS_AS(parse_navigation_choice("Image 5, chair", kParserIds), ParseError);
+  CHECK_THROWS_WITH(parse_navigation_choice("Image 2", kParserIds), Catch::Contains("has no \", <CLASS>\""));
+  CHECK_THROWS_AS(parse_navigation_choice("Image 2, ", kParserIds), ParseError);
+  CHECK_THROWS_WITH(parse_navigation_choice("I think we should go to Object 12.", kParserIds),
                     Catch::Contains("is not \"Object <ID>\", \"Frontier <ID>\" or \"Image <ID>, <CLASS>\""));
-  CHECK_THROWS_AS(parse_navigation_choice("Object twelve", kIds), ParseError);
-  CHECK_THROWS_AS(parse_navigation_choice("Object 12 or Frontier 7", kIds), ParseError);
-  CHECK_THROWS_AS(parse_navigation_choice("Object -3", kIds), ParseError);
-  CHECK_THROWS_AS(parse_navigation_choice("Object 1e3", kIds), ParseError);
-  CHECK_THROWS_WITH(parse_navigation_choice("   \n\t\n", kIds), "navigation reply: empty");
-  CHECK_THROWS_AS(parse_navigation_choice("{\"choice\": \"Object 12\"}", kIds), ParseError);
+  CHECK_THROWS_AS(parse_navigation_choice("Object twelve", kParserIds), ParseError);
+  CHECK_THROWS_AS(parse_navigation_choice("Object 12 or Frontier 7", kParserIds), ParseError);
+  CHECK_THROWS_AS(parse_navigation_choice("Object -3", kParserIds), ParseError);
+  CHECK_THROWS_AS(parse_navigation_choice("Object 1e3", kParserIds), ParseError);
+  CHECK_THROWS_WITH(parse_navigation_choice("   \n\t\n", kParserIds), "navigation reply: empty");
+  CHECK_THROWS_AS(parse_navigation_choice("{\"choice\": \"Object 12\"}", kParserIds), ParseError);
 }
 
 TEST_CASE("grounding replies score every candidate once", "[vlm][parse]") {

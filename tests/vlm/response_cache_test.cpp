@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kKey = "sk-cache-test-KNOWN-KEY-42";
+constexpr const char* kCacheKey = "sk-cache-test-KNOWN-KEY-42";
 
 BackendPtr http_backend(const std::string& base_url) {
   OpenAiOptions options;
@@ -30,7 +30,7 @@ BackendPtr http_backend(const std::string& base_url) {
   options.retry.max_retries = 0;
   options.connect_timeout_ms = 200;
   options.total_timeout_ms = 1000;
-  return std::make_unique<OpenAiBackend>(options, kKey);
+  return std::make_unique<OpenAiBackend>(options, kCacheKey);
 }
 
 std::string read_text(const std::string& path) {
@@ -133,9 +133,9 @@ TEST_CASE("cache files are readable JSON at <hash[0:2]>/<hash>.json without the 
   // one file, no temporary left behind, and the key in none of them
   const auto files = files_under(dir.root());
   CHECK(files.size() == 1);
-  for (const std::string& file : files) CHECK(read_text(file).find(kKey) == std::string::npos);
+  for (const std::string& file : files) CHECK(read_text(file).find(kCacheKey) == std::string::npos);
   // the key is in what the server saw, so the test would catch a leak
-  CHECK(server.requests().at(0).headers.at("authorization").find(kKey) != std::string::npos);
+  CHECK(server.requests().at(0).headers.at("authorization").find(kCacheKey) != std::string::npos);
 }
 
 TEST_CASE("a damaged cache file is an error naming the file", "[vlm][cache]") {

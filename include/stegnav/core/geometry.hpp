@@ -16,6 +16,9 @@ using QuatXyzw = std::array<double, 4>;  // a rotation as files store it: [x, y,
 constexpr QuatXyzw kIdentityXyzw = {0.0, 0.0, 0.0, 1.0};
 
 constexpr double kPi = 3.14159265358979323846;
+// The ground-plane coordinates (x, z) of a point (y is up).
+inline Vec2f xz(const Vec3f& p) { return Vec2f(p.x(), p.z()); }
+
 inline double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 inline double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 

@@ -20,6 +20,11 @@ struct CellIndex {
   bool operator!=(const CellIndex& o) const { return !(*this == o); }
 };
 
+// Column and row offsets of a cell's neighbours: the four edge neighbours
+// first (k < 4), then the four diagonals.
+inline constexpr int kNeighbourDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+inline constexpr int kNeighbourDz[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
 class OccupancyGrid2D {
  public:
   OccupancyGrid2D() = default;

@@ -14,6 +14,9 @@ namespace stegnav::results {
 // (which HTML forbids) become U+FFFD.
 std::string escape_html(std::string_view text);
 
+// `value` with `decimals` digits after the point ("%.*f").
+std::string fixed_text(double value, int decimals);
+
 // A name safe in a file name and a URL: [A-Za-z0-9._-] kept, anything else '_';
 // "_" when empty, never "." or "..".
 std::string safe_file_name(std::string_view name);

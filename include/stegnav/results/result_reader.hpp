@@ -49,4 +49,7 @@ struct RunResults {
 
 RunResults read_run_results(const std::string& run_dir);
 
+// The last component of a run folder's path, a trailing '/' ignored ("runs/full/" -> "full").
+std::string run_folder_name(const std::string& run_dir);
+
 }  // namespace stegnav::results
