@@ -31,6 +31,14 @@ find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(CURL REQUIRED)
 find_package(octomap 1.9 REQUIRED)
+# Recast/Detour (librecast-dev, recastnavigation 1.5.1): no CMake package, so
+# found by hand; the library habitat-sim builds its navmesh with
+find_path(RECAST_INCLUDE_DIR Recast.h PATH_SUFFIXES recastnavigation REQUIRED)
+find_library(RECAST_LIBRARY Recast REQUIRED)
+find_library(DETOUR_LIBRARY Detour REQUIRED)
+add_library(RecastNavigation::RecastDetour INTERFACE IMPORTED)
+target_include_directories(RecastNavigation::RecastDetour SYSTEM INTERFACE ${RECAST_INCLUDE_DIR})
+target_link_libraries(RecastNavigation::RecastDetour INTERFACE ${DETOUR_LIBRARY} ${RECAST_LIBRARY})
 
 add_compile_options(-Wall -Wextra)
 
@@ -77,7 +85,7 @@ set_source_files_properties(src/core/data_paths.cpp PROPERTIES COMPILE_DEFINITIO
 # with the simulator (navigable grid, rendering), so scene links sim.
 stegnav_stage_library(sim)
 target_link_libraries(stegnav_sim PUBLIC stegnav_core
-                                  PRIVATE embree assimp::assimp TBB::tbb PkgConfig::OSMESA)
+                                  PRIVATE embree assimp::assimp TBB::tbb PkgConfig::OSMESA RecastNavigation::RecastDetour)
 
 stegnav_stage_library(scene)
 target_link_libraries(stegnav_scene PUBLIC stegnav_sim stegnav_core PRIVATE OpenCV::imgproc OpenCV::core)
@@ -174,6 +182,9 @@ if(STEGNAV_BUILD_TESTS)
   endif()
   file(GLOB_RECURSE support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/*.cpp)
   add_library(stegnav_test_support STATIC ${support_sources})
+  # one object a file, so that a user of one helper (the benchmarks' scene
+  # writer) does not pull in the Catch2 assertions of another
+  set_target_properties(stegnav_test_support PROPERTIES UNITY_BUILD OFF)
   target_include_directories(stegnav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # fault_server.cpp speaks the VLM wire format (stegnav_vlm)
   target_link_libraries(stegnav_test_support PUBLIC stegnav_scene stegnav_sim stegnav_vlm stegnav_core Catch2::Catch2)
@@ -270,6 +281,8 @@ if(STEGNAV_BUILD_TESTS AND STEGNAV_BENCHMARKS)
   target_link_libraries(mapping_occupancy_bench PRIVATE stegnav_mapping stegnav_sim stegnav_core)
   add_executable(mapping_bench benchmarks/mapping_bench.cpp)
   target_link_libraries(mapping_bench PRIVATE stegnav_mapping stegnav_perception stegnav_sim stegnav_core)
+  add_executable(navmesh_bench benchmarks/navmesh_bench.cpp)
+  target_link_libraries(navmesh_bench PRIVATE stegnav_sim stegnav_core)
 endif()
 
 # libFuzzer targets (STEGNAV_FUZZ=ON, clang): fuzz_<what>, docs/hardening.md

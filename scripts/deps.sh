@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libembree-dev libassimp-dev libosmesa6-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-dnn-dev
-  liboctomap-dev libeigen3-dev nlohmann-json3-dev libcurl4-openssl-dev
+  liboctomap-dev libeigen3-dev nlohmann-json3-dev libcurl4-openssl-dev librecast-dev
   catch2 libtbb-dev zlib1g-dev
   # the perception tests write tiny ONNX models with it (tests/perception/make_tiny_onnx.py)
   python3-onnx

@@ -15,7 +15,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(goat_episode objectnav_episode semantic_txt properties vlm_replies openai_response config)
+  targets=(goat_episode objectnav_episode semantic_txt navmesh properties vlm_replies openai_response config)
 fi
 "$root/scripts/deps.sh" fuzz
 # shellcheck source=lib/instrumented_build.sh

@@ -12,6 +12,7 @@ using Arguments = std::vector<std::string>;
 int run_render(const Arguments& args);
 int run_geodesic(const Arguments& args);
 int run_navgrid(const Arguments& args);
+int run_navmesh(const Arguments& args);
 int run_bench(const Arguments& args);
 int run_gen_scenes(const Arguments& args);
 int run_scene_sheet(const Arguments& args);

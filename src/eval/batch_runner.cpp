@@ -152,7 +152,8 @@ EvalConfig with_resolved_paths(EvalConfig config) {
 }
 
 // Every data file the run reads, by role, with its SHA-256: prompts, priors,
-// episode files and scene files (mesh, semantic mesh, semantic.txt).
+// episode files and scene files (mesh, semantic mesh, semantic.txt, a
+// .navmesh read beside the mesh).
 std::map<std::string, results::DataFile> data_files(const EvalConfig& config, const agent::PromptSet& prompts,
                                            const std::vector<std::string>& episode_files,
                                            const std::string& episodes_dir, const std::vector<std::string>& meshes,
@@ -178,6 +179,12 @@ std::map<std::string, results::DataFile> data_files(const EvalConfig& config, co
     add("scene " + relative(mesh, scenes_dir), mesh);
     for (const char* sibling : {".semantic.glb", ".semantic.txt"}) {
       if (fs::is_regular_file(stem + sibling)) add("scene " + relative(stem + sibling, scenes_dir), stem + sibling);
+    }
+    // the habitat-sim navmesh the metrics read instead of baking one
+    if (config.navmesh_source == "auto") {
+      if (const std::optional<std::string> navmesh = sim::navmesh_file_beside(mesh)) {
+        add("scene " + relative(*navmesh, scenes_dir), *navmesh);
+      }
     }
   }
   return files;
@@ -267,7 +274,9 @@ results::RunSummary run_evaluation(const EvalOptions& options) {
     auto& slot = scenes[mesh];
     if (!slot) {
       slot = std::make_shared<const SceneResources>(
-          load_scene_resources(mesh, config.nav, config.detector.structural_categories));
+          load_scene_resources(mesh, config.nav, config.navmesh,
+                               config.navmesh_source == "bake" ? sim::NavMeshSource::bake : sim::NavMeshSource::automatic,
+                               config.detector.structural_categories));
     }
     return slot;
   };

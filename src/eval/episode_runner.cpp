@@ -15,7 +15,7 @@
 #include "stegnav/eval/error_analysis.hpp"
 #include "stegnav/eval/oracle_agent.hpp"
 #include "stegnav/perception/simulated_detector.hpp"
-#include "stegnav/sim/geodesic.hpp"
+#include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 
 namespace stegnav::eval {
@@ -36,12 +36,16 @@ nlohmann::json to_json(const agent::DecisionRecord& d) {
 }  // namespace
 
 SceneResources load_scene_resources(const std::string& mesh_path, const sim::NavGridConfig& nav,
+                                    const sim::NavMeshSettings& navmesh, sim::NavMeshSource navmesh_source,
                                     const std::vector<std::string>& structural_categories) {
   SceneResources r;
   r.mesh_path = mesh_path;
   sim::SceneAssetPtr asset = sim::load_scene(mesh_path);
   r.caster = std::make_shared<const sim::RayCaster>(asset);
   r.grid = std::make_shared<const sim::NavGrid>(sim::NavGrid::build(*r.caster, nav));
+  const sim::SceneNavMesh made = sim::navmesh_for_scene(asset->mesh, mesh_path, asset->name, navmesh, navmesh_source);
+  r.navmesh = made.navmesh;
+  r.navmesh_file = made.file;
   const std::set<std::string> structural(structural_categories.begin(), structural_categories.end());
   std::set<std::string> vocabulary;
   for (const sim::SemanticObject& object : asset->semantics.objects()) {
@@ -117,7 +121,8 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
   embodiment_config.max_actions = settings.protocol.max_steps;
   SimEmbodiment body(&simulator, scene.caster, &detector, &scene.instance_category, embodiment_config,
                      settings.seed, input.episode_index);
-  sim::GeodesicPlanner geodesic(*scene.grid);
+  // d0 and the stop distance as Habitat measures them: on the navmesh
+  sim::NavMeshQuery geodesic(scene.navmesh);
 
   agent::EpisodeContext context;
   context.seed = settings.seed ^ (input.episode_index * 0x9E3779B97F4A7C15ull);

@@ -16,6 +16,13 @@ EvalConfig::EvalConfig() {
   simulator.body.sensor_height_m = 1.5;
   simulator.render.threads = 1;
   nav.agent_radius_m = 0.17;  // GOAT-Bench's body
+  // GOAT-Bench rebakes every scene's navmesh for its agent with a 0.1 m
+  // climb and 0.05 m cells in height (goat_bench/task/simulator.py, its
+  // experiment configs; docs/navigation.md)
+  navmesh.agent_radius_m = 0.17;
+  navmesh.agent_height_m = 1.41;
+  navmesh.agent_max_climb_m = 0.1;
+  navmesh.cell_height_m = 0.05;
   // mapping keeps pace with rendering: at 1280x1280 every 20th pixel samples
   // the frame as densely as every 4th at 256x256 (docs/mapping.md)
   stegnav.occupancy.pixel_stride = 20;
@@ -53,6 +60,9 @@ void EvalConfig::serialize(Archive* a) {
         [](const std::string& name) { return sim::parse_renderer_kind(name); });
   });
   a->section("nav", &nav);
+  a->section("navmesh", &navmesh);
+  a->field("navmesh_source", &navmesh_source, [](const std::string& v) { return v == "auto" || v == "bake"; },
+           "auto or bake");
   a->section("embodiment", &embodiment);
   a->section("detector", &detector);
   a->section("agent_config", &stegnav);
@@ -68,6 +78,7 @@ EvalConfig read_eval_config(const nlohmann::json& json, const std::string& sourc
   try {
     c.simulator.validate();
     c.nav.validate();
+    c.navmesh.validate();
   } catch (const Error& e) {
     throw Error(cat(source, ": ", e.what()));
   }

@@ -44,7 +44,7 @@ constexpr float kChairDepth_m = 0.5f;          // kept around a table for its ch
 
 RoomFurnisher::RoomFurnisher(const FloorPlan& plan, const Room& room, const FurnitureCatalog& catalog,
                              const FurnishConfig& config, std::mt19937_64* rng, HouseLayout* layout)
-    : plan_(plan), room_(room), catalog_(catalog), config_(config), rng_(rng), layout_(layout) {
+    : room_(room), catalog_(catalog), config_(config), rng_(rng), layout_(layout) {
   const float half_wall = 0.5f * config.wall_thickness_m;
   interior_ = room.rect.inflated(-half_wall);
   for (const Door& door : plan.doors) {

@@ -42,7 +42,6 @@ class RoomFurnisher {
   bool later_rule_surrounds(size_t rule_index, const std::string& category) const;
   float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(*rng_); }
 
-  const FloorPlan& plan_;
   const Room& room_;
   const FurnitureCatalog& catalog_;
   const FurnishConfig& config_;

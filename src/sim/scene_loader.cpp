@@ -56,6 +56,11 @@ SceneAssetPtr load_scene(const std::string& path, const SceneLoadOptions& option
       asset->triangle_instance = transfer_instances(asset->mesh, semantic_mesh, semantic_ids);
     }
   }
+  if (options.z_up) {
+    // a proper rotation (determinant 1): windings and so up-facing floors are kept
+    for (Vec3f& p : asset->mesh.positions_m) p = Vec3f(p.x(), p.z(), -p.y());
+    asset->bounds = asset->mesh.bounds();
+  }
   log_debug(path, ": ", asset->mesh.triangle_count(), " triangles, ", asset->semantics.objects().size(),
             " annotated objects");
   return asset;

@@ -154,4 +154,32 @@ TEST_CASE("eval cli: the frontier baseline runs without a VLM", "[cli]") {
   const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(out + "/manifest.json"));
   CHECK(manifest.at("agent") == "frontier");
 }
+
+TEST_CASE("eval cli: a .navmesh beside a scene's mesh is what the metrics measure on, hashed in the manifest", "[cli]") {
+  TempDir dir("stegnav-eval-navmesh");
+  make_tiny_split(dir.root(), 1);
+  std::string mesh;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir.path("scenes"))) {
+    const std::string path = entry.path().string();
+    if (entry.path().extension() == ".glb" && path.find(".semantic.") == std::string::npos) mesh = path;
+  }
+  REQUIRE(!mesh.empty());
+  const std::string navmesh = mesh.substr(0, mesh.size() - 4) + ".navmesh";
+  const CommandResult made = run_stegnav("navmesh --scene " + shell_quote(mesh) + " --out " + shell_quote(navmesh) +
+                                         " --agent-radius 0.17 --agent-height 1.41 --max-climb 0.1 --cell-height 0.05");
+  INFO(made.stderr_text);
+  REQUIRE(made.exit_code == 0);
+  const std::string out = dir.path("run");
+  const CommandResult run = stegnav_in_source("eval --config configs/default.json --scenes " + shell_quote(dir.path("scenes")) +
+                                              " --episodes " + shell_quote(dir.path("episodes")) + " --out " +
+                                              shell_quote(out) + " --threads 1 --agent frontier --max-episodes 1");
+  INFO(run.stderr_text);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(out + "/manifest.json"));
+  const std::string role = "scene " + std::filesystem::path(navmesh).lexically_relative(dir.path("scenes")).generic_string();
+  REQUIRE(manifest.at("files").contains(role));
+  CHECK(manifest.at("files").at(role).at("sha256").get<std::string>().size() == 64);
+  CHECK(manifest.at("config").at("navmesh_source") == "auto");
+  for (const nlohmann::json& s : read_jsonl(out + "/subtasks.jsonl")) CHECK(s.at("d0").get<double>() > 0.0);
+}
 }  // namespace stegnav::test

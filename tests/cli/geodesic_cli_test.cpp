@@ -38,11 +38,13 @@ TEST_CASE("geodesic cli: one JSON object with the walkable distance", "[cli]") {
   const Vec3f s = l_corridor_start_m(spec, 0.5f), g = l_corridor_goal_m(spec, 0.5f);
   const nlohmann::json out = geodesic(scene, "0.5,0,0.5", "3.5,0,2.5");
   REQUIRE(out.is_object());
-  CHECK(out.size() == 3);
+  CHECK(out.size() == 4);
   CHECK(out.at("from_navigable") == true);
   CHECK(out.at("to_navigable") == true);
+  CHECK(out.at("navmesh") == "baked");
   REQUIRE(out.at("metres").is_number());
-  CHECK(out.at("metres").get<double>() == Approx(l_corridor_geodesic_m(spec, s, g, 0.18)).epsilon(0.02));
+  // the navmesh's agent: habitat-sim's default radius, 0.1 m
+  CHECK(out.at("metres").get<double>() == Approx(l_corridor_geodesic_m(spec, s, g, 0.1)).epsilon(0.02));
 }
 
 TEST_CASE("geodesic cli: null for unreachable or non-navigable ends", "[cli]") {
@@ -61,7 +63,12 @@ TEST_CASE("geodesic cli: null for unreachable or non-navigable ends", "[cli]") {
   const nlohmann::json in_wall = geodesic(scene, "0,0,0", "1.55,0,0");
   CHECK(in_wall.at("from_navigable") == true);
   CHECK(in_wall.at("to_navigable") == false);
-  CHECK(in_wall.at("metres").is_null());
+  // as habitat-sim does, an end off the navmesh is snapped to it (within
+  // (2, 4, 2) m) and measured from there
+  CHECK(in_wall.at("metres").get<double>() == Approx(1.4).margin(0.05));
+  const nlohmann::json far = geodesic(scene, "0,0,0", "0,0,30");
+  CHECK(far.at("to_navigable") == false);
+  CHECK(far.at("metres").is_null());  // nothing to snap to
 
   const nlohmann::json near = geodesic(scene, "-1,0,0", "1,0,0.5");
   CHECK(near.at("metres").get<double>() == Approx(std::hypot(2.0, 0.5)).epsilon(0.005));
@@ -82,13 +89,62 @@ TEST_CASE("geodesic cli: bad input is one line on stderr and exit code 1", "[cli
   const CommandResult bad_radius =
       run_stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0,0 --to 1,0,0 --agent-radius -1");
   CHECK(bad_radius.exit_code == 1);
-  CHECK(bad_radius.stderr_text.find("nav.agent_radius_m = -1") != std::string::npos);
+  CHECK(bad_radius.stderr_text.find("navmesh.agent_radius_m = -1") != std::string::npos);
   CHECK(run_stegnav("geodesic --from 0,0,0 --to 1,0,0").exit_code == 1);  // no --scene
 
   const CommandResult help = run_stegnav("geodesic --help");
   CHECK(help.exit_code == 0);
   CHECK(help.stdout_text.find("usage: stegnav geodesic") == 0);
   CHECK(help.stdout_text.find("--agent-radius") != std::string::npos);
+}
+
+TEST_CASE("navmesh cli: a written .navmesh beside the scene is used as it is, unless --bake", "[cli]") {
+  const TempDir dir;
+  const LCorridorSpec spec;
+  const std::string scene = write_scene(dir, "corridor", make_l_corridor(spec));
+  // baked with GOAT-Bench's agent and written beside the mesh
+  const CommandResult made = run_stegnav("navmesh --scene " + shell_quote(scene) + " --agent-radius 0.17 --agent-height 1.41 --out " +
+                                         shell_quote(dir.path("corridor.navmesh")));
+  INFO(made.stderr_text);
+  REQUIRE(made.exit_code == 0);
+  const nlohmann::json summary = nlohmann::json::parse(made.stdout_text);
+  CHECK(summary.at("navmesh") == "baked");
+  CHECK(summary.at("islands").size() == 1);
+  CHECK(summary.at("settings").at("agent_radius_m").get<double>() == Approx(0.17));
+  CHECK(summary.at("navigable_area_m2").get<double>() > 3.0);
+  // geodesic reads it (the 0.17 m agent), --bake ignores it (the default 0.1 m agent)
+  const nlohmann::json read = geodesic(scene, "0.5,0,0.5", "3.5,0,2.5");
+  CHECK(read.at("navmesh") == dir.path("corridor.navmesh"));
+  const CommandResult baked = run_stegnav("geodesic --scene " + shell_quote(scene) + " --from 0.5,0,0.5 --to 3.5,0,2.5 --bake");
+  REQUIRE(baked.exit_code == 0);
+  const nlohmann::json rebaked = nlohmann::json::parse(baked.stdout_text);
+  CHECK(rebaked.at("navmesh") == "baked");
+  CHECK(read.at("metres").get<double>() > rebaked.at("metres").get<double>());  // a wider agent keeps further from the corner
+  // what navmesh reads back is what it wrote
+  const CommandResult again = run_stegnav("navmesh --scene " + shell_quote(scene));
+  REQUIRE(again.exit_code == 0);
+  CHECK(nlohmann::json::parse(again.stdout_text).at("polygons") == summary.at("polygons"));
+}
+
+TEST_CASE("navmesh cli: a corrupt or misplaced .navmesh beside the scene is one line naming it", "[cli]") {
+  const TempDir dir;
+  const std::string scene = write_scene(dir, "room", make_room(3.0f, 3.0f, 2.5f, 0.1f, Ceiling::none));
+  write_text(dir.path("room.navmesh"), "a text file named .navmesh, long enough for the header to be read");
+  const CommandResult corrupt = run_stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0,0 --to 1,0,0");
+  CHECK(corrupt.exit_code == 1);
+  CHECK(corrupt.stderr_text.find("room.navmesh: not a habitat-sim navmesh") != std::string::npos);
+  CHECK(std::count(corrupt.stderr_text.begin(), corrupt.stderr_text.end(), '\n') == 1);
+  CHECK(run_stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0,0 --to 1,0,0 --bake").exit_code == 0);
+  // another scene's navmesh, far away
+  TriangleMesh far = make_room(3.0f, 3.0f, 2.5f, 0.1f, Ceiling::none);
+  for (Vec3f& p : far.positions_m) p.x() += 50.0f;
+  const std::string other = write_scene(dir, "far", far);
+  REQUIRE(run_stegnav("navmesh --scene " + shell_quote(other) + " --out " + shell_quote(dir.path("room.navmesh"))).exit_code == 0);
+  const CommandResult misplaced = run_stegnav("geodesic --scene " + shell_quote(scene) + " --from 0,0,0 --to 1,0,0");
+  CHECK(misplaced.exit_code == 1);
+  CHECK(misplaced.stderr_text.find("room.navmesh: the navmesh (x ") != std::string::npos);
+  CHECK(misplaced.stderr_text.find("does not overlap the scene's mesh") != std::string::npos);
+  CHECK(run_stegnav("navmesh --help").stdout_text.find("usage: stegnav navmesh") == 0);
 }
 
 TEST_CASE("navgrid cli: a top-down picture with islands in distinct colours", "[cli]") {

@@ -62,6 +62,31 @@ TEST_CASE("eval config: the default profile lowers only the resolution", "[eval]
   CHECK(hm3d.stegnav.frontiers.min_cells == 10);
 }
 
+TEST_CASE("eval config: configs/goat_bench.json holds GOAT-Bench's own task settings", "[eval]") {
+  // goat-bench config/tasks/goat_stretch_hm3d.yaml (docs/evaluation.md, "Profiles")
+  const EvalConfig c = read_eval_config_file(test::source_dir() + "/configs/goat_bench.json");
+  CHECK(c.profile == "goat_bench");
+  CHECK(c.protocol == "goat-official");  // success 0.25 m to the view points
+  CHECK(c.simulator.camera.width_px == 360);
+  CHECK(c.simulator.camera.height_px == 640);
+  CHECK(c.simulator.camera.hfov_deg == 42.0);
+  CHECK(c.simulator.body.sensor_height_m == 1.31);
+  CHECK(c.camera_pitch_deg == 0.0);
+  CHECK(c.simulator.body.forward_step_m == 0.25);
+  CHECK(c.simulator.body.turn_deg == 30.0);
+  CHECK(c.simulator.body.tilt_deg == 30.0);
+  CHECK(c.nav.agent_radius_m == 0.17);
+  CHECK(c.nav.agent_height_m == 1.41);
+  CHECK(c.nav.max_climb_m == 0.1);
+  // the navmesh GOAT-Bench rebakes (goat_bench/task/simulator.py, config/experiments/*.yaml)
+  CHECK(c.navmesh.agent_radius_m == 0.17);
+  CHECK(c.navmesh.agent_height_m == 1.41);
+  CHECK(c.navmesh.agent_max_climb_m == 0.1);
+  CHECK(c.navmesh.cell_height_m == 0.05);
+  CHECK(c.navmesh.cell_size_m == 0.05);
+  CHECK(c.navmesh_source == "auto");
+}
+
 TEST_CASE("eval config: a typo names the file and the field", "[eval]") {
   const nlohmann::json typo = {{"camera", {{"widht_px", 640}}}};
   CHECK_THROWS_WITH(read_eval_config(typo, "mine.json"), Catch::Contains("mine.json: camera.widht_px"));
@@ -72,7 +97,7 @@ TEST_CASE("eval config: a typo names the file and the field", "[eval]") {
 }
 
 TEST_CASE("eval config: what the manifest writes reads back to the same config, every field", "[eval]") {
-  for (const char* profile : {"paper.json", "default.json", "paper_objectnav.json"}) {
+  for (const char* profile : {"paper.json", "default.json", "paper_objectnav.json", "goat_bench.json"}) {
     INFO(profile);
     const EvalConfig c = read_eval_config_file(test::source_dir() + "/configs/" + profile);
     const nlohmann::json written = to_json(c);
@@ -80,7 +105,7 @@ TEST_CASE("eval config: what the manifest writes reads back to the same config, 
   }
   // every section is there, nested as a profile spells it
   const nlohmann::json j = to_json(EvalConfig{});
-  for (const char* section : {"camera", "body", "render", "nav", "embodiment", "detector", "agent_config", "vlm"}) {
+  for (const char* section : {"camera", "body", "render", "nav", "navmesh", "embodiment", "detector", "agent_config", "vlm"}) {
     CHECK(j.at(section).is_object());
   }
   CHECK(j.at("agent_config").at("planner").at("start_search_radius_m") == 0.5);

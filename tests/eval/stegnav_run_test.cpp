@@ -14,6 +14,7 @@
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/split_layout.hpp"
 #include "stegnav/eval/episode_runner.hpp"
+#include "stegnav/eval/eval_config.hpp"
 #include "stegnav/vlm/offline_reasoner.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -93,7 +94,8 @@ const Split& split() {
   REQUIRE(tasks.size() == 3);
   s->episode.tasks = tasks;
   s->scene = load_scene_resources(dataset::resolve_scene_mesh(root + "/scenes", s->episode.scene_id),
-                                  sim::NavGridConfig{0.05, 0.17}, {"wall", "floor", "ceiling"});
+                                  sim::NavGridConfig{0.05, 0.17}, EvalConfig{}.navmesh, sim::NavMeshSource::bake,
+                                  {"wall", "floor", "ceiling"});
   return *s;
 }
 

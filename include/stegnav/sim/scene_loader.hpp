@@ -15,6 +15,10 @@ namespace stegnav::sim {
 struct SceneLoadOptions {
   bool load_semantics = true;  // look for <name>.semantic.{txt,glb} beside the mesh
   bool load_textures = true;   // decode diffuse / base-colour textures
+  // The file's up axis is +z (habitat-sim's rule for MP3D-style meshes such
+  // as its own simple_room.glb): turned into the y-up world frame as
+  // habitat-sim does, world (x, y, z) = (x_f, z_f, -y_f).
+  bool z_up = false;
 };
 
 // Loads any assimp-readable triangle mesh (node transforms applied, so vertex
