@@ -5,7 +5,8 @@
 //   to 30 goals:     200 seeded starts, the nearest of 30 seeded points;
 // and how far the two distances lie apart where both answer.
 //   navmesh_bench SCENE.glb [SCENE.glb ...]
-// Thread CPU time (the machine is shared), one thread. Prints a Markdown
+// Builds timed by the wall clock (the grid's build uses every core, the bake
+// one), queries by this thread's CPU time (the machine is shared). Prints a Markdown
 // row a scene and one JSON line a scene on stderr.
 #include <time.h>
 
@@ -58,20 +59,22 @@ int main(int argc, char** argv) {
     const sim::SceneAssetPtr scene = sim::load_scene(argv[a], load);
     const auto caster = std::make_shared<const sim::RayCaster>(scene);
 
-    double t = cpu_seconds();
+    // builds: wall clock (the grid's build runs on TBB threads); queries: this thread's CPU time
+    auto wall = std::chrono::steady_clock::now();
     const auto navmesh = sim::NavMesh::bake(scene->mesh, sim::NavMeshSettings{}, scene->name);
-    const double bake_s = cpu_seconds() - t;
+    const double bake_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     sim::NavGridConfig grid_config;
     grid_config.agent_radius_m = 0.1;  // the navmesh's defaults, for a like comparison
     grid_config.agent_height_m = 1.5;
     grid_config.max_climb_m = 0.2;
-    t = cpu_seconds();
+    wall = std::chrono::steady_clock::now();
     const sim::NavGrid grid = sim::NavGrid::build(*caster, grid_config);
-    const double grid_s = cpu_seconds() - t;
+    const double grid_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
 
     sim::NavMeshQuery query(navmesh);
     sim::GeodesicPlanner planner(grid);
     std::mt19937_64 random(1);
+    double t = 0.0;
     std::vector<std::pair<Vec3f, Vec3f>> pairs;
     for (int i = 0; i < 1000; ++i) pairs.emplace_back(*query.random_point(&random), *query.random_point(&random));
     std::vector<double> mesh_d(pairs.size(), NAN), grid_d(pairs.size(), NAN);
