@@ -8,6 +8,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "nav_options.hpp"
 #include "stegnav/core/image_io.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/core/version.hpp"
@@ -53,7 +54,7 @@ nlohmann::json visible_instances(const sim::SceneAsset& scene, const InstanceIma
 int run_render(const Arguments& arguments) {
   Args args("stegnav render", arguments);
   if (args.flag("--help")) {
-    std::printf("%s", kRenderHelp);
+    std::printf("%s%s", kRenderHelp, kUpOptionHelp);
     return 0;
   }
   const std::string scene_path = args.required("--scene");
@@ -69,6 +70,8 @@ int run_render(const Arguments& arguments) {
   const sim::RendererKind kind = sim::parse_renderer_kind(args.value("--renderer").value_or("embree"));
   if (kind == sim::RendererKind::embree_raw_depth) throw Error("stegnav render: --renderer must be embree or osmesa");
   const std::string out_dir = args.required("--out");
+  sim::SceneLoadOptions load;
+  load.z_up = read_up_option(&args);
   args.finish();
   camera.intrinsics.validate();
 
@@ -76,7 +79,7 @@ int run_render(const Arguments& arguments) {
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw Error(cat(out_dir, ": cannot create output folder: ", ec.message()));
 
-  const auto scene = sim::load_scene(scene_path);
+  const auto scene = sim::load_scene(scene_path, load);
   auto caster = std::make_shared<const sim::RayCaster>(scene);
   auto renderer = sim::make_renderer(kind, caster, config);
   sim::Frame frame;

@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "navmesh_detour.hpp"
 #include "stegnav/core/error.hpp"
+#include "stegnav/core/log.hpp"
 #include "stegnav/sim/navmesh.hpp"
 
 namespace stegnav::sim {
@@ -59,6 +61,26 @@ rcConfig recast_config(const NavMeshSettings& s, const Box3f& bounds) {
   return cfg;
 }
 
+// A floor modelled from below (its triangles facing down) is not walkable.
+// The level area facing down and facing up within 0.5 m of the scene's
+// lowest point, where a floor would be (ceilings are higher up), in m².
+std::pair<double, double> bottom_level_areas_m2(const TriangleMesh& mesh, const Box3f& bounds, double max_slope_deg) {
+  const float level = static_cast<float>(std::cos(max_slope_deg * 3.14159265358979323846 / 180.0));
+  double down = 0.0, up = 0.0;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const Vec3f& a = mesh.positions_m[mesh.indices[3 * t]];
+    const Vec3f& b = mesh.positions_m[mesh.indices[3 * t + 1]];
+    const Vec3f& c = mesh.positions_m[mesh.indices[3 * t + 2]];
+    if ((a.y() + b.y() + c.y()) / 3.0f > bounds.min_m.y() + 0.5f) continue;
+    const Vec3f n = (b - a).cross(c - a);
+    const float length = n.norm();
+    if (length <= 0.0f) continue;
+    if (n.y() / length <= -level) down += 0.5 * length;
+    if (n.y() / length >= level) up += 0.5 * length;
+  }
+  return {down, up};
+}
+
 }  // namespace
 
 std::shared_ptr<const NavMesh> NavMesh::bake(const TriangleMesh& mesh, const NavMeshSettings& settings,
@@ -77,6 +99,13 @@ std::shared_ptr<const NavMesh> NavMesh::bake(const TriangleMesh& mesh, const Nav
   const int nverts = static_cast<int>(mesh.vertex_count());
   const int ntris = static_cast<int>(mesh.triangle_count());
 
+  const auto [down_m2, up_m2] = bottom_level_areas_m2(mesh, bounds, settings.agent_max_slope_deg);
+  // (a floor slab faces both ways; a floor with nothing facing up beside
+  // what faces down was modelled from below)
+  if (down_m2 > 1.0 && up_m2 < 0.1 * down_m2) {
+    log_warn(what, ": ", std::round(down_m2 * 10.0) / 10.0, " m² of level triangles at the bottom of the scene face down ",
+             "and are dropped from the navmesh (a floor modelled from below? its winding, or --up z)");
+  }
   // 3: walkable triangles by slope (first here, so that a scene without
   // any is told so before a heightfield is made for it)
   std::vector<unsigned char> areas(mesh.triangle_count(), 0);

@@ -13,6 +13,7 @@
 #include <DetourCommon.h>
 #include <DetourNavMesh.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -30,6 +31,7 @@ constexpr int kSetMagic = 'M' << 24 | 'S' << 16 | 'E' << 8 | 'T';
 constexpr int kSetVersion = 2;
 constexpr size_t kSettingsBytes = 56;
 constexpr int kMaxTiles = 1 << 16;
+constexpr float kMaxCoordinate_m = 1e5f;
 
 static_assert(sizeof(dtNavMeshParams) == 28, "dtNavMeshParams as habitat-sim writes it");
 static_assert(sizeof(dtTileRef) == 4, "habitat-sim's Detour uses 32-bit references (no DT_POLYREF64)");
@@ -136,14 +138,50 @@ void check_tile(const unsigned char* data, int size, int tile, const std::string
                          dtAlign4(static_cast<int>(sizeof(dtBVNode)) * h.bvNodeCount) +
                          dtAlign4(static_cast<int>(sizeof(dtOffMeshConnection)) * h.offMeshConCount);
   if (need > size) throw Error(cat(where, "its header's counts need ", need, " bytes, the tile has ", size));
-  if (h.detailMeshCount != 0 && h.detailMeshCount != h.polyCount) {
-    throw Error(cat(where, h.detailMeshCount, " detail meshes for ", h.polyCount, " polygons"));
+  // dtCreateNavMeshData writes one detail mesh a ground polygon (the
+  // off-mesh connections' polygons come after them), and the queries read them
+  if (h.offMeshConCount > h.polyCount || h.detailMeshCount != h.polyCount - h.offMeshConCount) {
+    throw Error(cat(where, h.detailMeshCount, " detail meshes for ", h.polyCount - h.offMeshConCount,
+                    " ground polygons"));
   }
+  // coordinates finite and within the tile's bounds (Detour's funnel loops
+  // forever on NaN corners)
+  const float header_floats[] = {h.walkableHeight, h.walkableRadius, h.walkableClimb, h.bmin[0], h.bmin[1], h.bmin[2],
+                                 h.bmax[0],        h.bmax[1],        h.bmax[2],       h.bvQuantFactor};
+  // (and no coordinate beyond 100 km, where Detour's squared distances overflow)
+  for (float f : header_floats) {
+    if (!std::isfinite(f) || std::abs(f) > kMaxCoordinate_m) {
+      throw Error(cat(where, "its header holds a value that is not a finite number within 100 km"));
+    }
+  }
+  if (h.bmin[0] > h.bmax[0] || h.bmin[1] > h.bmax[1] || h.bmin[2] > h.bmax[2]) {
+    throw Error(cat(where, "its bounds are inverted"));
+  }
+  const auto check_points = [&](const unsigned char* at, int count, const char* what) {
+    for (int i = 0; i < count; ++i) {
+      float v[3];
+      std::memcpy(v, at + 12 * i, sizeof(v));
+      for (int k = 0; k < 3; ++k) {
+        if (!std::isfinite(v[k]) || v[k] < h.bmin[k] - 1.0f || v[k] > h.bmax[k] + 1.0f) {
+          throw Error(cat(where, what, " ", i, " lies outside the tile's bounds or is not a finite number"));
+        }
+      }
+    }
+  };
+  check_points(data + dtAlign4(sizeof(dtMeshHeader)), h.vertCount, "vertex");
   const unsigned char* p = data + dtAlign4(sizeof(dtMeshHeader)) + dtAlign4(12 * h.vertCount);
   for (int i = 0; i < h.polyCount; ++i) {
     dtPoly poly;
     std::memcpy(&poly, p + i * sizeof(dtPoly), sizeof(dtPoly));
-    if (poly.vertCount > DT_VERTS_PER_POLYGON) throw Error(cat(where, "polygon ", i, " has ", int(poly.vertCount), " corners"));
+    const bool off_mesh = poly.getType() == DT_POLYTYPE_OFFMESH_CONNECTION;
+    if (off_mesh != (i >= h.polyCount - h.offMeshConCount)) {
+      throw Error(cat(where, "polygon ", i, off_mesh ? " is an off-mesh connection among the ground polygons"
+                                                     : " is a ground polygon among the off-mesh connections"));
+    }
+    if (poly.vertCount > DT_VERTS_PER_POLYGON || poly.vertCount < (off_mesh ? 2 : 3) ||
+        (off_mesh && poly.vertCount != 2)) {
+      throw Error(cat(where, "polygon ", i, " has ", int(poly.vertCount), " corners"));
+    }
     for (int j = 0; j < poly.vertCount; ++j) {
       if (poly.verts[j] >= h.vertCount) throw Error(cat(where, "polygon ", i, " names vertex ", poly.verts[j], " of ", h.vertCount));
       const unsigned short nei = poly.neis[j];
@@ -154,6 +192,10 @@ void check_tile(const unsigned char* data, int size, int tile, const std::string
   }
   const unsigned char* d = p + dtAlign4(static_cast<int>(sizeof(dtPoly)) * h.polyCount) +
                            dtAlign4(static_cast<int>(sizeof(dtLink)) * h.maxLinkCount);
+  const unsigned char* detail_tris = d + dtAlign4(static_cast<int>(sizeof(dtPolyDetail)) * h.detailMeshCount) +
+                                     dtAlign4(12 * h.detailVertCount);
+  check_points(d + dtAlign4(static_cast<int>(sizeof(dtPolyDetail)) * h.detailMeshCount), h.detailVertCount,
+               "detail vertex");
   for (int i = 0; i < h.detailMeshCount; ++i) {
     dtPolyDetail pd;
     std::memcpy(&pd, d + i * sizeof(dtPolyDetail), sizeof(dtPolyDetail));
@@ -161,6 +203,46 @@ void check_tile(const unsigned char* data, int size, int tile, const std::string
         static_cast<long long>(pd.triBase) + pd.triCount > h.detailTriCount) {
       throw Error(cat(where, "detail mesh ", i, " reaches past the detail vertices or triangles"));
     }
+    dtPoly poly;
+    std::memcpy(&poly, p + i * sizeof(dtPoly), sizeof(dtPoly));
+    // a polygon of n corners has at least n - 2 detail triangles (Detour's
+    // nearest-point code reads them without a check)
+    if (pd.triCount < poly.vertCount - 2) {
+      throw Error(cat(where, "polygon ", i, " has ", int(pd.triCount), " detail triangles for ", int(poly.vertCount),
+                      " corners"));
+    }
+    // Detour's nearest point outside a polygon walks the edges its detail
+    // triangles flag as the polygon's boundary, and reads a null pointer
+    // when none is flagged
+    bool boundary = false;
+    for (int t = 0; t < pd.triCount; ++t) boundary = boundary || (detail_tris[4 * (pd.triBase + t) + 3] & 0x15) != 0;
+    if (!boundary) throw Error(cat(where, "the detail triangles of polygon ", i, " flag none of its boundary edges"));
+    for (int t = 0; t < pd.triCount; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        if (detail_tris[4 * (pd.triBase + t) + k] >= poly.vertCount + pd.vertCount) {
+          throw Error(cat(where, "detail triangle ", t, " of polygon ", i, " names a vertex it does not have"));
+        }
+      }
+    }
+  }
+  // the BV tree: a leaf names a polygon, an escape index stays in the tree
+  const unsigned char* bv = detail_tris + dtAlign4(4 * h.detailTriCount);
+  for (int i = 0; i < h.bvNodeCount; ++i) {
+    dtBVNode node;
+    std::memcpy(&node, bv + i * sizeof(dtBVNode), sizeof(dtBVNode));
+    if (node.i >= h.polyCount || (node.i < 0 && static_cast<long long>(i) - node.i > h.bvNodeCount)) {
+      throw Error(cat(where, "BV-tree node ", i, " points outside the tree or the polygons (", node.i, ")"));
+    }
+  }
+  // off-mesh connections: their polygons follow the ground ones
+  if (h.offMeshConCount > 0 && (h.offMeshBase < 0 || h.offMeshBase + h.offMeshConCount != h.polyCount)) {
+    throw Error(cat(where, h.offMeshConCount, " off-mesh connections from polygon ", h.offMeshBase, " of ", h.polyCount));
+  }
+  const unsigned char* off = bv + dtAlign4(static_cast<int>(sizeof(dtBVNode)) * h.bvNodeCount);
+  for (int i = 0; i < h.offMeshConCount; ++i) {
+    dtOffMeshConnection con;
+    std::memcpy(&con, off + i * sizeof(dtOffMeshConnection), sizeof(dtOffMeshConnection));
+    if (con.poly != h.offMeshBase + i) throw Error(cat(where, "off-mesh connection ", i, " names polygon ", con.poly));
   }
 }
 
@@ -181,6 +263,12 @@ std::shared_ptr<const NavMesh> NavMesh::from_bytes(const std::string& bytes, con
     throw Error(cat(path, ": navmesh version ", header.version, ", this reader reads versions 1 and 2"));
   }
   if (header.tiles < 1 || header.tiles > kMaxTiles) throw Error(cat(path, ": navmesh with ", header.tiles, " tiles"));
+  const float* origin = header.params.orig;
+  if (!std::isfinite(origin[0]) || !std::isfinite(origin[1]) || !std::isfinite(origin[2]) ||
+      !std::isfinite(header.params.tileWidth) || !std::isfinite(header.params.tileHeight) ||
+      !(header.params.tileWidth > 0.0f) || !(header.params.tileHeight > 0.0f)) {
+    throw Error(cat(path, ": navmesh parameters out of range (origin or tile size not a finite number, or a tile size <= 0)"));
+  }
   if (header.params.maxTiles < header.tiles || header.params.maxTiles > kMaxTiles || header.params.maxPolys < 1) {
     throw Error(cat(path, ": navmesh parameters out of range (max tiles ", header.params.maxTiles, ", max polygons ",
                     header.params.maxPolys, ")"));

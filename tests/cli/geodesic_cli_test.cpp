@@ -147,6 +147,36 @@ TEST_CASE("navmesh cli: a corrupt or misplaced .navmesh beside the scene is one 
   CHECK(run_stegnav("navmesh --help").stdout_text.find("usage: stegnav navmesh") == 0);
 }
 
+TEST_CASE("navmesh cli: --up z turns a z-up mesh y-up; a floor facing down is named in a warning", "[cli]") {
+  const TempDir dir;
+  // a 4 m x 3 m floor in the x-y plane facing +z, as a z-up file has it
+  TriangleMesh z_up;
+  const std::uint32_t m = add_material(&z_up, "floor", Vec3f(0.5f, 0.5f, 0.5f));
+  add_quad(&z_up, Vec3f(0, 0, 0), Vec3f(4, 0, 0), Vec3f(4, 3, 0), Vec3f(0, 3, 0), m);
+  const std::string scene = write_scene(dir, "z_up", z_up);
+  const CommandResult as_y = run_stegnav("navmesh --scene " + shell_quote(scene));
+  CHECK(as_y.exit_code == 1);
+  CHECK(as_y.stderr_text.find("z_up: no navigable floor") != std::string::npos);
+  const CommandResult as_z = run_stegnav("navmesh --scene " + shell_quote(scene) + " --up z");
+  INFO(as_z.stderr_text);
+  REQUIRE(as_z.exit_code == 0);
+  const nlohmann::json summary = nlohmann::json::parse(as_z.stdout_text);
+  CHECK(summary.at("navigable_area_m2").get<double>() == Approx(3.8 * 2.8).epsilon(0.1));  // eroded by 0.1 m
+  // world z = -file y: the floor spans z in [-3, 0]
+  CHECK(summary.at("islands").at(0).at("max").at(2).get<double>() < 0.0);
+  CHECK(run_stegnav("navmesh --scene " + shell_quote(scene) + " --up x").stderr_text.find("--up = x: must be y or z") !=
+        std::string::npos);
+
+  // the same floor y-up but wound facing down
+  TriangleMesh down;
+  const std::uint32_t d = add_material(&down, "floor", Vec3f(0.5f, 0.5f, 0.5f));
+  add_quad(&down, Vec3f(0, 0, 0), Vec3f(4, 0, 0), Vec3f(4, 0, 3), Vec3f(0, 0, 3), d);
+  const CommandResult flipped = run_stegnav("navmesh --scene " + shell_quote(write_scene(dir, "down", down)));
+  CHECK(flipped.exit_code == 1);
+  CHECK(flipped.stderr_text.find("down: 12 m² of level triangles at the bottom of the scene face down") !=
+        std::string::npos);
+}
+
 TEST_CASE("navgrid cli: a top-down picture with islands in distinct colours", "[cli]") {
   const TempDir dir;
   TriangleMesh mesh = make_room(4.0f, 3.0f, 2.5f, 0.1f, Ceiling::none);
