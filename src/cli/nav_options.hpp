@@ -29,7 +29,8 @@ inline sim::NavGridConfig read_nav_options(Args* args) {
 constexpr const char* kNavMeshOptionsHelp =
     "navmesh (habitat-sim's NavMeshSettings defaults):\n"
     "  --bake              bake from the mesh even when a .navmesh lies beside it\n"
-    "                      (NAME.navmesh or NAME.basis.navmesh, used as it is otherwise)\n"
+    "                      (NAME.basis.navmesh or NAME.navmesh, used as it is when it was\n"
+    "                      baked with the settings below, else baked again with a warning)\n"
     "  --agent-radius M    agent radius in metres (default 0.1)\n"
     "  --agent-height M    agent height in metres (default 1.5)\n"
     "  --max-climb M       highest step in metres (default 0.2)\n"

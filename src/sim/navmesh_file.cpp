@@ -32,6 +32,15 @@ constexpr int kSetVersion = 2;
 constexpr size_t kSettingsBytes = 56;
 constexpr int kMaxTiles = 1 << 16;
 constexpr float kMaxCoordinate_m = 1e5f;
+// habitat-sim's POLYFLAGS_DISABLED (navmesh_detour.hpp's kPolyFlagDisabled)
+constexpr unsigned short kDisabledFlag = 0x04;
+
+// Bits of n's next power of two (Detour's dtIlog2(dtNextPow2(n))).
+int id_bits(unsigned int n) {
+  int bits = 0;
+  while ((1u << bits) < n && bits < 31) ++bits;
+  return bits;
+}
 
 static_assert(sizeof(dtNavMeshParams) == 28, "dtNavMeshParams as habitat-sim writes it");
 static_assert(sizeof(dtTileRef) == 4, "habitat-sim's Detour uses 32-bit references (no DT_POLYREF64)");
@@ -115,8 +124,13 @@ std::string settings_to_bytes(const NavMeshSettings& s) {
 }
 
 // The tile's sections as dtCreateNavMeshData lays them out; throws when the
-// header's counts do not fit `size` bytes or an index points outside its section.
-void check_tile(const unsigned char* data, int size, int tile, const std::string& path) {
+// header's counts do not fit `size` bytes or an index points outside its
+// section. A polygon whose detail mesh Detour's queries cannot use (fewer
+// triangles than its corners need, none flagging a boundary edge: Recast
+// leaves such a polygon when it cannot triangulate it) is disabled in
+// `data`, as habitat-sim disables zero-area polygons: the queries' filter
+// never reaches it.
+void check_tile(unsigned char* data, int size, int tile, const std::string& path) {
   const std::string where = cat(path, ": tile ", tile, ": ");
   if (size < static_cast<int>(sizeof(dtMeshHeader))) throw Error(cat(where, "shorter than a Detour tile header"));
   dtMeshHeader h;
@@ -138,6 +152,8 @@ void check_tile(const unsigned char* data, int size, int tile, const std::string
                          dtAlign4(static_cast<int>(sizeof(dtBVNode)) * h.bvNodeCount) +
                          dtAlign4(static_cast<int>(sizeof(dtOffMeshConnection)) * h.offMeshConCount);
   if (need > size) throw Error(cat(where, "its header's counts need ", need, " bytes, the tile has ", size));
+  // addTile writes links[maxLinkCount - 1] and hands links out until none is left
+  if (h.polyCount > 0 && h.maxLinkCount < 1) throw Error(cat(where, "no links for ", h.polyCount, " polygons"));
   // dtCreateNavMeshData writes one detail mesh a ground polygon (the
   // off-mesh connections' polygons come after them), and the queries read them
   if (h.offMeshConCount > h.polyCount || h.detailMeshCount != h.polyCount - h.offMeshConCount) {
@@ -169,7 +185,7 @@ void check_tile(const unsigned char* data, int size, int tile, const std::string
     }
   };
   check_points(data + dtAlign4(sizeof(dtMeshHeader)), h.vertCount, "vertex");
-  const unsigned char* p = data + dtAlign4(sizeof(dtMeshHeader)) + dtAlign4(12 * h.vertCount);
+  unsigned char* p = data + dtAlign4(sizeof(dtMeshHeader)) + dtAlign4(12 * h.vertCount);
   for (int i = 0; i < h.polyCount; ++i) {
     dtPoly poly;
     std::memcpy(&poly, p + i * sizeof(dtPoly), sizeof(dtPoly));
@@ -205,18 +221,15 @@ void check_tile(const unsigned char* data, int size, int tile, const std::string
     }
     dtPoly poly;
     std::memcpy(&poly, p + i * sizeof(dtPoly), sizeof(dtPoly));
-    // a polygon of n corners has at least n - 2 detail triangles (Detour's
-    // nearest-point code reads them without a check)
-    if (pd.triCount < poly.vertCount - 2) {
-      throw Error(cat(where, "polygon ", i, " has ", int(pd.triCount), " detail triangles for ", int(poly.vertCount),
-                      " corners"));
-    }
-    // Detour's nearest point outside a polygon walks the edges its detail
-    // triangles flag as the polygon's boundary, and reads a null pointer
-    // when none is flagged
+    // a polygon of n corners has at least n - 2 detail triangles, and
+    // Detour's nearest point outside it walks the edges they flag as its
+    // boundary (a null read when none is): else the polygon is disabled
     bool boundary = false;
     for (int t = 0; t < pd.triCount; ++t) boundary = boundary || (detail_tris[4 * (pd.triBase + t) + 3] & 0x15) != 0;
-    if (!boundary) throw Error(cat(where, "the detail triangles of polygon ", i, " flag none of its boundary edges"));
+    if (pd.triCount < poly.vertCount - 2 || !boundary) {
+      poly.flags = kDisabledFlag;
+      std::memcpy(p + i * sizeof(dtPoly), &poly, sizeof(dtPoly));
+    }
     for (int t = 0; t < pd.triCount; ++t) {
       for (int k = 0; k < 3; ++k) {
         if (detail_tris[4 * (pd.triBase + t) + k] >= poly.vertCount + pd.vertCount) {
@@ -243,6 +256,12 @@ void check_tile(const unsigned char* data, int size, int tile, const std::string
     dtOffMeshConnection con;
     std::memcpy(&con, off + i * sizeof(dtOffMeshConnection), sizeof(dtOffMeshConnection));
     if (con.poly != h.offMeshBase + i) throw Error(cat(where, "off-mesh connection ", i, " names polygon ", con.poly));
+    for (float f : con.pos) {
+      if (!std::isfinite(f) || std::abs(f) > kMaxCoordinate_m) {
+        throw Error(cat(where, "off-mesh connection ", i, " has an end that is not a finite number within 100 km"));
+      }
+    }
+    if (!std::isfinite(con.rad) || con.rad < 0.0f) throw Error(cat(where, "off-mesh connection ", i, " has a bad radius"));
   }
 }
 
@@ -269,7 +288,11 @@ std::shared_ptr<const NavMesh> NavMesh::from_bytes(const std::string& bytes, con
       !(header.params.tileWidth > 0.0f) || !(header.params.tileHeight > 0.0f)) {
     throw Error(cat(path, ": navmesh parameters out of range (origin or tile size not a finite number, or a tile size <= 0)"));
   }
-  if (header.params.maxTiles < header.tiles || header.params.maxTiles > kMaxTiles || header.params.maxPolys < 1) {
+  // a polygon reference packs salt, tile and polygon into 32 bits; Detour
+  // wants 10 salt bits and does not notice when the other two leave fewer
+  if (header.params.maxTiles < header.tiles || header.params.maxTiles > kMaxTiles || header.params.maxPolys < 1 ||
+      id_bits(static_cast<unsigned int>(header.params.maxTiles)) +
+              id_bits(static_cast<unsigned int>(header.params.maxPolys)) > 22) {
     throw Error(cat(path, ": navmesh parameters out of range (max tiles ", header.params.maxTiles, ", max polygons ",
                     header.params.maxPolys, ")"));
   }
@@ -284,10 +307,15 @@ std::shared_ptr<const NavMesh> NavMesh::from_bytes(const std::string& bytes, con
     if (tile.ref == 0 || tile.data_size == 0) break;  // as habitat-sim's loader stops
     if (tile.data_size < 0) throw Error(cat(path, ": tile ", t, " has size ", tile.data_size));
     const char* source = reader.take(static_cast<size_t>(tile.data_size), "a tile's data");
-    check_tile(reinterpret_cast<const unsigned char*>(source), tile.data_size, t, path);
     auto* data = static_cast<unsigned char*>(dtAlloc(tile.data_size, DT_ALLOC_PERM));
     if (data == nullptr) throw Error(cat(path, ": out of memory for tile ", t));
     std::memcpy(data, source, static_cast<size_t>(tile.data_size));
+    try {
+      check_tile(data, tile.data_size, t, path);
+    } catch (...) {
+      dtFree(data);
+      throw;
+    }
     const dtStatus added = navmesh->mesh_->addTile(data, tile.data_size, DT_TILE_FREE_DATA, tile.ref, nullptr);
     if (dtStatusFailed(added)) {
       dtFree(data);

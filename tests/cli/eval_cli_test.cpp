@@ -170,16 +170,24 @@ TEST_CASE("eval cli: a .navmesh beside a scene's mesh is what the metrics measur
   INFO(made.stderr_text);
   REQUIRE(made.exit_code == 0);
   const std::string out = dir.path("run");
-  const CommandResult run = stegnav_in_source("eval --config configs/default.json --scenes " + shell_quote(dir.path("scenes")) +
-                                              " --episodes " + shell_quote(dir.path("episodes")) + " --out " +
-                                              shell_quote(out) + " --threads 1 --agent frontier --max-episodes 1");
+  const std::string eval = "eval --config configs/default.json --scenes " + shell_quote(dir.path("scenes")) +
+                           " --episodes " + shell_quote(dir.path("episodes")) + " --out " + shell_quote(out) +
+                           " --threads 1 --agent frontier --max-episodes 1";
+  const CommandResult run = stegnav_in_source(eval);
   INFO(run.stderr_text);
   REQUIRE(run.exit_code == 0);
+  CHECK(run.stderr_text.find("baked with other settings") == std::string::npos);  // read, not rebaked
   const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(out + "/manifest.json"));
   const std::string role = "scene " + std::filesystem::path(navmesh).lexically_relative(dir.path("scenes")).generic_string();
   REQUIRE(manifest.at("files").contains(role));
   CHECK(manifest.at("files").at(role).at("sha256").get<std::string>().size() == 64);
   CHECK(manifest.at("config").at("navmesh_source") == "auto");
   for (const nlohmann::json& s : read_jsonl(out + "/subtasks.jsonl")) CHECK(s.at("d0").get<double>() > 0.0);
+  // the file changed (another agent's): --resume refuses, naming it
+  REQUIRE(run_stegnav("navmesh --scene " + shell_quote(mesh) + " --out " + shell_quote(navmesh) + " --agent-radius 0.3")
+              .exit_code == 0);
+  const CommandResult resumed = stegnav_in_source(eval + " --resume");
+  CHECK(resumed.exit_code == 1);
+  CHECK(resumed.stderr_text.find("--resume: file " + role) != std::string::npos);
 }
 }  // namespace stegnav::test

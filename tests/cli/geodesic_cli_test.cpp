@@ -112,17 +112,31 @@ TEST_CASE("navmesh cli: a written .navmesh beside the scene is used as it is, un
   CHECK(summary.at("islands").size() == 1);
   CHECK(summary.at("settings").at("agent_radius_m").get<double>() == Approx(0.17));
   CHECK(summary.at("navigable_area_m2").get<double>() > 3.0);
-  // geodesic reads it (the 0.17 m agent), --bake ignores it (the default 0.1 m agent)
-  const nlohmann::json read = geodesic(scene, "0.5,0,0.5", "3.5,0,2.5");
+  // geodesic with the same agent reads it; with --bake, or another agent
+  // (the default 0.1 m), it bakes (the latter with a warning naming the setting)
+  const std::string ends = " --from 0.5,0,0.5 --to 3.5,0,2.5";
+  const CommandResult same = run_stegnav("geodesic --scene " + shell_quote(scene) + ends +
+                                         " --agent-radius 0.17 --agent-height 1.41");
+  INFO(same.stderr_text);
+  REQUIRE(same.exit_code == 0);
+  CHECK(same.stderr_text.empty());
+  const nlohmann::json read = nlohmann::json::parse(same.stdout_text);
   CHECK(read.at("navmesh") == dir.path("corridor.navmesh"));
-  const CommandResult baked = run_stegnav("geodesic --scene " + shell_quote(scene) + " --from 0.5,0,0.5 --to 3.5,0,2.5 --bake");
+  const CommandResult baked = run_stegnav("geodesic --scene " + shell_quote(scene) + ends +
+                                          " --agent-radius 0.17 --agent-height 1.41 --bake");
   REQUIRE(baked.exit_code == 0);
-  const nlohmann::json rebaked = nlohmann::json::parse(baked.stdout_text);
+  CHECK(nlohmann::json::parse(baked.stdout_text).at("navmesh") == "baked");
+  CHECK(nlohmann::json::parse(baked.stdout_text).at("metres") == read.at("metres"));  // the same bake
+  const CommandResult other = run_stegnav("geodesic --scene " + shell_quote(scene) + ends);
+  REQUIRE(other.exit_code == 0);
+  CHECK(other.stderr_text.find("corridor.navmesh: baked with other settings (navmesh.agent_") != std::string::npos);
+  const nlohmann::json rebaked = nlohmann::json::parse(other.stdout_text);
   CHECK(rebaked.at("navmesh") == "baked");
   CHECK(read.at("metres").get<double>() > rebaked.at("metres").get<double>());  // a wider agent keeps further from the corner
   // what navmesh reads back is what it wrote
-  const CommandResult again = run_stegnav("navmesh --scene " + shell_quote(scene));
+  const CommandResult again = run_stegnav("navmesh --scene " + shell_quote(scene) + " --agent-radius 0.17 --agent-height 1.41");
   REQUIRE(again.exit_code == 0);
+  CHECK(nlohmann::json::parse(again.stdout_text).at("navmesh") == dir.path("corridor.navmesh"));
   CHECK(nlohmann::json::parse(again.stdout_text).at("polygons") == summary.at("polygons"));
 }
 

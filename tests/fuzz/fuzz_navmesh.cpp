@@ -1,6 +1,6 @@
 // habitat-sim .navmesh files (sim::NavMesh::from_bytes). What loads must
-// answer queries without reading out of bounds, and write back bytes that
-// load to the same polygons and islands.
+// answer queries (random points, distances, steps) without reading out of
+// bounds or hanging, and number its islands.
 #include <random>
 
 #include "fuzz/fuzz_support.hpp"

@@ -239,6 +239,21 @@ TEST_CASE("navmesh: a missing, foreign, truncated or corrupt .navmesh is one err
   CHECK_THROWS_WITH(NavMesh::load(write("counts.navmesh", counts)), Contains("its header's counts need"));
   CHECK_THROWS_WITH(NavMesh::load(write("text.navmesh", "not a navmesh at all, just some text here......")),
                     Contains("not a habitat-sim navmesh"));
+  // no links (Detour's addTile would write before its link array)
+  std::string links = good;
+  const int zero = 0;
+  std::memcpy(&links[40 + 56 + 8 + 32], &zero, sizeof(zero));
+  CHECK_THROWS_WITH(NavMesh::load(write("links.navmesh", links)), Contains("tile 0: no links for"));
+  // more polygon-id bits than a 32-bit reference holds beside Detour's salt
+  std::string bits = good;
+  const int polys_max = 1 << 23;
+  std::memcpy(&bits[36], &polys_max, sizeof(polys_max));
+  CHECK_THROWS_WITH(NavMesh::load(write("bits.navmesh", bits)), Contains("navmesh parameters out of range"));
+  // a coordinate that is not a number (Detour's string pulling would not end)
+  std::string nan = good;
+  const float not_a_number = std::nanf("");
+  std::memcpy(&nan[40 + 56 + 8 + 100], &not_a_number, sizeof(not_a_number));  // the first vertex's x
+  CHECK_THROWS_WITH(NavMesh::load(write("nan.navmesh", nan)), Contains("tile 0: vertex 0 lies outside"));
 }
 
 TEST_CASE("navmesh: a scene with no walkable surface is one error", "[sim][navmesh]") {

@@ -29,7 +29,8 @@ struct EvalConfig {
   // The navmesh the metrics measure on (d0, stop distance): habitat-sim's
   // settings, GOAT-Bench's agent and rebake by default (radius 0.17, height
   // 1.41, climb 0.1, cell height 0.05); "auto" reads a scene's .navmesh
-  // beside its mesh when there is one, "bake" always bakes.
+  // beside its mesh when it was baked with these settings (else bakes, with
+  // a warning), "bake" always bakes.
   sim::NavMeshSettings navmesh;
   std::string navmesh_source = "auto";
   perception::SimulatedDetectorConfig detector;

@@ -196,7 +196,7 @@ std::optional<std::string> navmesh_file_beside(const std::string& mesh_path);
 
 // Where a scene's navmesh comes from.
 enum class NavMeshSource {
-  automatic,  // the file beside the mesh when there is one, else baked
+  automatic,  // the file beside the mesh when it has the settings asked, else baked
   bake,       // baked from the mesh with the settings, a file beside it ignored
 };
 
@@ -207,8 +207,10 @@ struct SceneNavMesh {
 };
 
 // The navmesh of a scene's triangles (y up): read from the file beside
-// `mesh_path` or baked. A file whose bounds do not overlap the mesh's in x-z
-// is an error naming it. Errors start with `name`.
+// `mesh_path` when its settings equal `settings`, else baked (a file with
+// other settings gets a warning naming the first difference). A file whose
+// bounds do not overlap the mesh's in x-z is an error naming it. Errors
+// start with `name`.
 SceneNavMesh navmesh_for_scene(const TriangleMesh& mesh, const std::string& mesh_path, const std::string& name,
                                const NavMeshSettings& settings, NavMeshSource source);
 
