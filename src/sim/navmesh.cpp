@@ -56,10 +56,11 @@ void NavMesh::index_polygons() {
   }
   // areas and bounds per component; then zero-area polygons disabled
   std::vector<NavIsland> parts(static_cast<size_t>(components));
+  std::vector<double> area_of(count, 0.0);
   for (size_t p = 0; p < count; ++p) {
     if (component[p] < 0) continue;
     NavIsland& island = parts[static_cast<size_t>(component[p])];
-    const double area = index.area_m2(p);
+    const double area = area_of[p] = index.area_m2(p);
     island.area_m2 += area;
     index.for_each_vertex(p, [&](const Vec3f& v) { island.bounds_m.extend(v); });
     bounds_m_.extend(island.bounds_m);
@@ -86,7 +87,7 @@ void NavMesh::index_polygons() {
   island_area_cdf_.assign(islands_.size(), {});
   for (size_t p = 0; p < count; ++p) {
     if (poly_island_[p] < 0 || !index.walkable(p)) continue;
-    const double area = index.area_m2(p);
+    const double area = area_of[p];
     if (area <= 0.0) continue;
     area_cdf_.emplace_back(p, area + (area_cdf_.empty() ? 0.0 : area_cdf_.back().second));
     auto& cdf = island_area_cdf_[static_cast<size_t>(poly_island_[p])];

@@ -65,7 +65,7 @@ rcConfig recast_config(const NavMeshSettings& s, const Box3f& bounds) {
 // The level area facing down and facing up within 0.5 m of the scene's
 // lowest point, where a floor would be (ceilings are higher up), in m².
 std::pair<double, double> bottom_level_areas_m2(const TriangleMesh& mesh, const Box3f& bounds, double max_slope_deg) {
-  const float level = static_cast<float>(std::cos(max_slope_deg * 3.14159265358979323846 / 180.0));
+  const float level = static_cast<float>(std::cos(deg_to_rad(max_slope_deg)));
   double down = 0.0, up = 0.0;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const Vec3f& a = mesh.positions_m[mesh.indices[3 * t]];

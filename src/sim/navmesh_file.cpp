@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "navmesh_detour.hpp"
 #include "stegnav/core/atomic_file.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/sim/navmesh.hpp"
@@ -32,8 +33,6 @@ constexpr int kSetVersion = 2;
 constexpr size_t kSettingsBytes = 56;
 constexpr int kMaxTiles = 1 << 16;
 constexpr float kMaxCoordinate_m = 1e5f;
-// habitat-sim's POLYFLAGS_DISABLED (navmesh_detour.hpp's kPolyFlagDisabled)
-constexpr unsigned short kDisabledFlag = 0x04;
 
 // Bits of n's next power of two (Detour's dtIlog2(dtNextPow2(n))).
 int id_bits(unsigned int n) {
@@ -227,7 +226,7 @@ void check_tile(unsigned char* data, int size, int tile, const std::string& path
     bool boundary = false;
     for (int t = 0; t < pd.triCount; ++t) boundary = boundary || (detail_tris[4 * (pd.triBase + t) + 3] & 0x15) != 0;
     if (pd.triCount < poly.vertCount - 2 || !boundary) {
-      poly.flags = kDisabledFlag;
+      poly.flags = navmesh_detail::kPolyFlagDisabled;
       std::memcpy(p + i * sizeof(dtPoly), &poly, sizeof(dtPoly));
     }
     for (int t = 0; t < pd.triCount; ++t) {

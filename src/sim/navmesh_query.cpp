@@ -14,6 +14,7 @@
 #include "navmesh_detour.hpp"
 #include "navmesh_polygons.hpp"
 #include "stegnav/core/error.hpp"
+#include "stegnav/sim/geodesic.hpp"
 #include "stegnav/sim/navmesh.hpp"
 
 namespace stegnav::sim {
@@ -33,12 +34,6 @@ dtQueryFilter walk_filter() {
   filter.setIncludeFlags(kPolyFlagWalk);
   filter.setExcludeFlags(0);
   return filter;
-}
-
-double path_length_m(const std::vector<Vec3f>& points) {
-  double length = 0.0;
-  for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-  return length;
 }
 
 // the point where segment a-b (x-z) crosses segment c-d, as a fraction of a-b
@@ -148,7 +143,7 @@ std::optional<double> NavMeshQuery::path_between(const Snap& from, const Vec3f& 
   std::vector<Vec3f> path;
   path.reserve(static_cast<size_t>(straight_count));
   for (int i = 0; i < straight_count; ++i) path.push_back(to_vec(&straight[3 * i]));
-  const double length = path_length_m(path);
+  const double length = polyline_length_m(path);
   if (points != nullptr) *points = std::move(path);
   return length;
 }
@@ -228,14 +223,13 @@ std::optional<Vec3f> NavMeshQuery::random_point(std::mt19937_64* random, int isl
 }
 
 NavStep NavMeshQuery::try_step(const Vec3f& start_m, const Vec3f& end_m, bool allow_sliding) {
-  NavStep step;
-  step.position_m = start_m;
+  // Habitat's rule: collided when the step moved less than asked (squared lengths)
+  const auto ended_at = [&](const Vec3f& position_m) {
+    return NavStep{position_m, (position_m - start_m).squaredNorm() + 1e-5f < (end_m - start_m).squaredNorm()};
+  };
   Snap from, to;
   // either end off the navmesh, or the ends on different islands: no move
-  if (!snap(start_m, -1, &from) || !snap(end_m, -1, &to) || from.island != to.island) {
-    step.collided = (end_m - start_m).squaredNorm() > 1e-5f;
-    return step;
-  }
+  if (!snap(start_m, -1, &from) || !snap(end_m, -1, &to) || from.island != to.island) return ended_at(start_m);
   const dtQueryFilter filter = walk_filter();
   dtPolyRef visited[kMaxPathPolys];
   int visited_count = 0;
@@ -243,8 +237,7 @@ NavStep NavMeshQuery::try_step(const Vec3f& start_m, const Vec3f& end_m, bool al
   if (dtStatusFailed(query_->moveAlongSurface(from.ref, from.point_m.data(), end_m.data(), &filter, result, visited,
                                               &visited_count, kMaxPathPolys)) ||
       visited_count == 0) {
-    step.collided = (end_m - start_m).squaredNorm() > 1e-5f;
-    return step;
+    return ended_at(start_m);
   }
   dtPolyRef result_ref = visited[visited_count - 1];
   if (!allow_sliding) {
@@ -291,10 +284,7 @@ NavStep NavMeshQuery::try_step(const Vec3f& start_m, const Vec3f& end_m, bool al
   }
   float height = result[1];
   if (dtStatusSucceed(query_->getPolyHeight(result_ref, result, &height))) result[1] = height;
-  step.position_m = to_vec(result);
-  // Habitat's rule: collided when the step moved less than asked (squared lengths)
-  step.collided = (step.position_m - start_m).squaredNorm() + 1e-5f < (end_m - start_m).squaredNorm();
-  return step;
+  return ended_at(to_vec(result));
 }
 
 }  // namespace stegnav::sim
