@@ -36,7 +36,7 @@
 #include "stegnav/mapping/rooms.hpp"
 #include "stegnav/mapping/scene_graph.hpp"
 #include "stegnav/perception/simulated_detector.hpp"
-#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/renderer.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 
@@ -201,12 +201,11 @@ int main(int argc, char** argv) {
     scene.vocabulary.erase(std::unique(scene.vocabulary.begin(), scene.vocabulary.end()), scene.vocabulary.end());
     if (scene.categories.empty()) throw Error(cat(argv[1], ": no semantic annotation beside the mesh"));
     // random poses on the largest island
-    const sim::NavGrid nav = sim::NavGrid::build(*scene.caster, sim::NavGridConfig{});
-    std::mt19937 rng(seed);
-    std::uniform_int_distribution<sim::NavNodeId> pick(0, static_cast<sim::NavNodeId>(nav.node_count()) - 1);
+    const auto navmesh = sim::NavMesh::bake(asset->mesh, sim::goat_navmesh_settings(), argv[1]);
+    sim::NavMeshQuery query(navmesh);
+    std::mt19937_64 rng(seed);
     while (static_cast<int>(scene.poses.size()) < look_arounds) {
-      const sim::NavNodeId node = pick(rng);
-      if (nav.island_of(node) == 0) scene.poses.push_back(nav.position_of(node));
+      if (const std::optional<Vec3f> p = query.random_point(&rng, 0)) scene.poses.push_back(*p);
     }
     std::printf("%s: %zu objects, %zu categories, %d look-arounds of 7 frames, seed %u\n", argv[1],
                 scene.categories.size(), scene.vocabulary.size(), look_arounds, seed);

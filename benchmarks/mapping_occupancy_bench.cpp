@@ -16,7 +16,7 @@
 #include "stegnav/core/error.hpp"
 #include "stegnav/mapping/frontiers.hpp"
 #include "stegnav/mapping/occupancy_map.hpp"
-#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/renderer.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 
@@ -89,14 +89,13 @@ int main(int argc, char** argv) {
     sim::SceneLoadOptions options;
     options.load_semantics = false;
     const auto caster = std::make_shared<const sim::RayCaster>(sim::load_scene(argv[1], options));
-    const sim::NavGrid nav = sim::NavGrid::build(*caster, sim::NavGridConfig{});
+    const auto navmesh = sim::NavMesh::bake(caster->scene().mesh, sim::goat_navmesh_settings(), argv[1]);
     // random poses on the largest island
-    std::mt19937 rng(seed);
-    std::uniform_int_distribution<sim::NavNodeId> pick(0, static_cast<sim::NavNodeId>(nav.node_count()) - 1);
+    sim::NavMeshQuery query(navmesh);
+    std::mt19937_64 rng(seed);
     std::vector<Vec3f> poses;
     while (static_cast<int>(poses.size()) < pose_count) {
-      const sim::NavNodeId n = pick(rng);
-      if (nav.island_of(n) == 0) poses.push_back(nav.position_of(n));
+      if (const std::optional<Vec3f> p = query.random_point(&rng, 0)) poses.push_back(*p);
     }
     sim::RenderConfig render;
     render.threads = 1;

@@ -1,9 +1,9 @@
-// stegnav navgrid: a top-down picture of the navigable grid and its islands.
-#include <algorithm>
+// stegnav navgrid: a top-down picture of the navmesh, its islands and storeys.
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -11,43 +11,38 @@
 #include "commands.hpp"
 #include "nav_options.hpp"
 #include "stegnav/core/image_io.hpp"
-#include "stegnav/sim/nav_grid.hpp"
-#include "stegnav/sim/scene_loader.hpp"
+#include "stegnav/sim/navmesh_raster.hpp"
 
 namespace stegnav::cli {
 namespace {
 
 constexpr const char* kNavgridHelp = R"(usage: stegnav navgrid --scene FILE --out map.png [options]
 
-Builds the scene's navigable grid and writes a top-down PNG: one pixel (or
---scale x --scale pixels) per cell, x to the right and z downwards, column
-(0, 0) at the scene's (min x, min z) corner. Navigable cells are coloured by
-island (island 0, the largest, is green; the others get distinct hues);
-black is not navigable. One storey is shown: the floors within 1 m of
---y (default: the lowest floor of the grid), the nearest one where a cell
-holds several (table tops, the roof of a closed scene are floors too).
-Prints a JSON summary (grid size, island sizes, build time) on stdout.
+Draws the scene's navmesh from above as a PNG: the navmesh sampled at the
+centre of each --cell x --cell square, one pixel (or --scale x --scale
+pixels) a square, x to the right and z downwards, the image's corner at the
+navmesh's (min x, min z). Navigable squares are coloured by island (island
+0, the largest, is green; the others get distinct hues); black is not
+navigable. One storey is shown: the surfaces within 1 m of --y, the nearest
+one where a square holds several (a landing over a flight of stairs, a
+table's top). Without --y it is the storey with the largest navigable area;
+with --all-floors every storey is drawn, as OUT_floor<k>.png (k from the
+lowest). A storey is a height with at least 2 m2 of navmesh within 0.25 m.
+The navmesh is the scene's .navmesh when one beside it was baked with the
+settings asked, else baked (see stegnav navmesh).
+Prints a JSON summary (image size, storeys, islands with their areas, the
+navmesh's source and time) on stdout.
 
 options:
   --scene FILE        render mesh (.glb .gltf .obj .ply)
   --out FILE          PNG to write
-  --scale N           pixels per cell side (default 1)
-  --y M               storey height to show, in metres (default: the lowest floor)
+  --cell M            square side in metres (default 0.05)
+  --scale N           pixels per square side (default 1)
+  --y M               storey height to show, in metres (default: the largest storey)
+  --all-floors        one PNG per storey instead
 )";
 
-constexpr double kLevelWindow_m = 1.0;  // --y shows floors this close to it
-
-// The node of a column to draw: the one nearest y_m within the window.
-sim::NavNodeId shown_node(const sim::NavGrid& grid, int x, int z, double y_m) {
-  const auto [first, last] = grid.column_nodes(x, z);
-  sim::NavNodeId best = sim::kNoNavNode;
-  double best_dy = kLevelWindow_m;
-  for (sim::NavNodeId n = first; n < last; ++n) {
-    const double dy = std::abs(grid.floor_height_m(n) - y_m);
-    if (dy <= best_dy) best = n, best_dy = dy;
-  }
-  return best;
-}
+constexpr double kLevelWindow_m = 1.0;  // --y shows surfaces this close to it
 
 // Island 0 green, the others spread around the hue circle (golden ratio).
 std::array<std::uint8_t, 3> island_color(int island) {
@@ -69,65 +64,96 @@ std::array<std::uint8_t, 3> island_color(int island) {
   return {byte(r), byte(g), byte(b)};
 }
 
+// The storey at y_m: each square coloured by the island of its surface
+// nearest y_m within the window. Returns the squares drawn.
+size_t draw_floor(const sim::NavMeshRaster& raster, double y_m, int scale, const std::string& path) {
+  const sim::NavLattice& lattice = raster.lattice();
+  RgbImage image(lattice.size_x * scale, lattice.size_z * scale);
+  size_t drawn = 0;
+  for (int j = 0; j < lattice.size_z; ++j) {
+    for (int i = 0; i < lattice.size_x; ++i) {
+      const auto [first, last] = raster.samples(i, j);
+      const sim::NavSample* shown = nullptr;
+      double best_dy = kLevelWindow_m;
+      for (const sim::NavSample* s = first; s != last; ++s) {
+        const double dy = std::abs(s->y_m - y_m);
+        if (dy <= best_dy) shown = s, best_dy = dy;
+      }
+      if (shown == nullptr) continue;
+      ++drawn;
+      const auto color = island_color(shown->island);
+      for (int py = j * scale; py < (j + 1) * scale; ++py) {
+        for (int px = i * scale; px < (i + 1) * scale; ++px) {
+          for (int c = 0; c < 3; ++c) image.at(px, py, c) = color[c];
+        }
+      }
+    }
+  }
+  write_rgb_png(path, image);
+  return drawn;
+}
+
+std::string floor_path(const std::string& out, size_t k) {
+  const std::filesystem::path p(out);
+  return (p.parent_path() / cat(p.stem().string(), "_floor", k, p.extension().string())).string();
+}
+
 }  // namespace
 
 int run_navgrid(const Arguments& arguments) {
   Args args("stegnav navgrid", arguments);
   if (args.flag("--help")) {
-    std::printf("%s%s", kNavgridHelp, kNavOptionsHelp);
+    std::printf("%s%s%s", kNavgridHelp, kUpOptionHelp, kNavMeshOptionsHelp);
     return 0;
   }
   const std::string scene_path = args.required("--scene");
   const std::string out_path = args.required("--out");
   const int scale = args.integer("--scale", 1);
   if (scale < 1 || scale > 64) throw Error(cat("stegnav navgrid: --scale = ", scale, ": must be in [1, 64]"));
+  const double cell_m = args.number("--cell", 0.05);
+  if (!(cell_m >= 0.01 && cell_m <= 1.0)) throw Error(cat("stegnav navgrid: --cell = ", cell_m, ": must be in [0.01, 1]"));
   const std::optional<std::string> y_text = args.value("--y");
+  const bool all_floors = args.flag("--all-floors");
+  if (y_text && all_floors) throw Error("stegnav navgrid: --y and --all-floors: give one of them");
   const double y_arg_m = y_text ? parse_number(*y_text, "stegnav navgrid: --y") : 0.0;
-  const sim::NavGridConfig config = read_nav_options(&args);
+  const NavMeshOptions options = read_navmesh_options(&args);
   args.finish();
 
-  sim::SceneLoadOptions load;
-  load.load_semantics = false;
-  load.load_textures = false;
-  const auto caster = std::make_shared<const sim::RayCaster>(sim::load_scene(scene_path, load));
   const auto start = std::chrono::steady_clock::now();
-  const sim::NavGrid grid = sim::NavGrid::build(*caster, config);
-  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const NavScene scene = load_nav_scene(scene_path, options);
+  const sim::NavMesh& navmesh = *scene.navmesh.navmesh;
+  const sim::NavMeshRaster raster(navmesh, sim::NavLattice::covering(navmesh.bounds_m(), cell_m));
+  const std::vector<sim::NavFloor> floors = raster.floors();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  double y_m = y_arg_m;
-  if (!y_text) {
-    y_m = grid.floor_height_m(0);
-    for (sim::NavNodeId n = 1; n < static_cast<sim::NavNodeId>(grid.node_count()); ++n) {
-      y_m = std::min<double>(y_m, grid.floor_height_m(n));
+  nlohmann::json floor_list = nlohmann::json::array();
+  for (const sim::NavFloor& f : floors) floor_list.push_back({{"y_m", f.y_m}, {"area_m2", f.area_m2}});
+  nlohmann::json drawn = nlohmann::json::array();
+  if (all_floors) {
+    for (size_t k = 0; k < floors.size(); ++k) {
+      const std::string path = floor_path(out_path, k);
+      drawn.push_back({{"out", path}, {"y_m", floors[k].y_m}, {"squares", draw_floor(raster, floors[k].y_m, scale, path)}});
     }
+  } else {
+    const sim::NavFloor* largest = largest_floor(floors);
+    // no storey of 2 m2 (a tiny scene): the lowest surface
+    double y_m = y_arg_m;
+    if (!y_text) y_m = largest != nullptr ? largest->y_m : navmesh.bounds_m().min_m.y();
+    drawn.push_back({{"out", out_path}, {"y_m", y_m}, {"squares", draw_floor(raster, y_m, scale, out_path)}});
   }
-  // one block of scale x scale pixels per column, coloured by the island of its shown floor
-  RgbImage image(grid.columns_x() * scale, grid.columns_z() * scale);
-  for (int z = 0; z < grid.columns_z(); ++z) {
-    for (int x = 0; x < grid.columns_x(); ++x) {
-      const sim::NavNodeId node = shown_node(grid, x, z, y_m);
-      if (node == sim::kNoNavNode) continue;
-      const auto color = island_color(grid.island_of(node));
-      for (int py = z * scale; py < (z + 1) * scale; ++py) {
-        for (int px = x * scale; px < (x + 1) * scale; ++px) {
-          for (int c = 0; c < 3; ++c) image.at(px, py, c) = color[c];
-        }
-      }
-    }
-  }
-  write_rgb_png(out_path, image);
-
   nlohmann::json islands = nlohmann::json::array();
-  for (int i = 0; i < grid.island_count(); ++i) islands.push_back(grid.island_size(i));
-  const nlohmann::json summary = {{"out", out_path},
-                                  {"columns_x", grid.columns_x()},
-                                  {"columns_z", grid.columns_z()},
-                                  {"cell_size_m", config.cell_size_m},
-                                  {"origin_xz_m", {grid.origin_xz_m().x(), grid.origin_xz_m().y()}},
-                                  {"nodes", grid.node_count()},
-                                  {"shown_y_m", y_m},
-                                  {"island_sizes", islands},
-                                  {"build_seconds", build_s}};
+  for (const sim::NavIsland& island : navmesh.islands()) islands.push_back(island.area_m2);
+  const sim::NavLattice& lattice = raster.lattice();
+  const nlohmann::json summary = {{"images", drawn},
+                                  {"squares_x", lattice.size_x},
+                                  {"squares_z", lattice.size_z},
+                                  {"cell_m", cell_m},
+                                  {"origin_xz_m", {lattice.origin_xz_m.x(), lattice.origin_xz_m.y()}},
+                                  {"floors", floor_list},
+                                  {"navigable_area_m2", navmesh.navigable_area_m2()},
+                                  {"island_areas_m2", islands},
+                                  {"navmesh_file", scene.navmesh.file.empty() ? nlohmann::json() : nlohmann::json(scene.navmesh.file)},
+                                  {"seconds", seconds}};
   std::printf("%s\n", summary.dump().c_str());
   return 0;
 }

@@ -20,7 +20,7 @@ const Command kCommands[] = {
     {"render", "render RGB, depth and instance images of a scene from a camera pose", stegnav::cli::run_render},
     {"geodesic", "geodesic distance between two points on the scene's navmesh, as Habitat's", stegnav::cli::run_geodesic},
     {"navmesh", "bake a scene's Recast navmesh (or read its .navmesh), summarise it, write habitat-sim's file", stegnav::cli::run_navmesh},
-    {"navgrid", "top-down picture of the navigable grid and its islands", stegnav::cli::run_navgrid},
+    {"navgrid", "top-down picture of the navmesh: its islands, one storey or every one", stegnav::cli::run_navgrid},
     {"bench", "benchmarks (bench render: frames/s of the renderers)", stegnav::cli::run_bench},
     {"gen-scenes", "generate furnished houses in HM3D's file layout", stegnav::cli::run_gen_scenes},
     {"scene-sheet", "contact sheet of a generated scene: map and rendered views", stegnav::cli::run_scene_sheet},

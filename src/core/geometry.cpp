@@ -33,4 +33,10 @@ Vec3f heading_from_yaw_deg(double yaw_deg) {
   return Vec3f(static_cast<float>(-std::sin(yaw)), 0.0f, static_cast<float>(-std::cos(yaw)));
 }
 
+double polyline_length_m(const std::vector<Vec3f>& points_m) {
+  double total = 0.0;
+  for (size_t i = 1; i < points_m.size(); ++i) total += (points_m[i] - points_m[i - 1]).cast<double>().norm();
+  return total;
+}
+
 }  // namespace stegnav

@@ -1,15 +1,15 @@
 #include "stegnav/dataset/action_planner.hpp"
 
 #include <cmath>
-#include <limits>
+#include <cstdint>
 #include <queue>
 #include <unordered_map>
 
 namespace stegnav::dataset {
 namespace {
 
-constexpr float kUnreached = std::numeric_limits<float>::infinity();
-constexpr double kOctileExcess = 1.0824;  // octile / Euclidean length, at most
+constexpr double kKeyCell_m = 0.05;   // x and z
+constexpr double kKeyLevel_m = 0.25;  // y
 
 struct State {
   sim::AgentBody body;
@@ -19,10 +19,19 @@ struct State {
 };
 
 struct Open {
-  double f;
+  double f, h;
   int state;
-  bool operator<(const Open& o) const { return f > o.f; }  // a min-queue
+  // a min-queue on f; among equal f the state nearer the goal first
+  bool operator<(const Open& o) const { return f != o.f ? f > o.f : h > o.h; }
 };
+
+std::int64_t position_key(const Vec3f& p) {
+  // 21 bits for x and z (+-52 km), 12 for y (+-512 m), wrapping beyond
+  const auto cell = [](double v, double size, int bits) {
+    return static_cast<std::int64_t>(std::floor(v / size)) & ((std::int64_t{1} << bits) - 1);
+  };
+  return (cell(p.x(), kKeyCell_m, 21) << 33) | (cell(p.z(), kKeyCell_m, 21) << 12) | cell(p.y(), kKeyLevel_m, 12);
+}
 
 // Heading index of a yaw, counted in turns from the start's yaw.
 int heading_of(double yaw_deg, double start_yaw_deg, double turn_deg, int headings) {
@@ -38,79 +47,49 @@ std::vector<Action> actions_to(const std::vector<State>& states, int last) {
 
 }  // namespace
 
-std::vector<std::uint8_t> ActionPlanner::goal_nodes(const std::vector<Vec3f>& goals_m, double radius_m) const {
-  std::vector<std::uint8_t> goal(grid_.node_count(), 0);
-  const double cell = grid_.config().cell_size_m;
-  const int reach = static_cast<int>(std::ceil(radius_m / cell)) + 1;
-  for (const Vec3f& g : goals_m) {
-    int gx = 0, gz = 0;
-    if (!grid_.column_at(g, &gx, &gz)) continue;
-    for (int x = std::max(0, gx - reach); x <= std::min(grid_.columns_x() - 1, gx + reach); ++x) {
-      for (int z = std::max(0, gz - reach); z <= std::min(grid_.columns_z() - 1, gz + reach); ++z) {
-        const auto [first, last] = grid_.column_nodes(x, z);
-        for (sim::NavNodeId n = first; n < last; ++n) {
-          const Vec3f c = grid_.position_of(n);
-          if (std::abs(c.y() - g.y()) <= 0.5f && std::hypot(c.x() - g.x(), c.z() - g.z()) <= radius_m) goal[n] = 1;
-        }
-      }
-    }
-  }
-  return goal;
-}
+std::optional<std::vector<Action>> plan_actions(const sim::AgentBody& body, const std::vector<Vec3f>& goals_m,
+                                                const ActionPlanConfig& config) {
+  sim::NavMeshQuery& navmesh = body.navmesh();
+  // geodesic to the nearest goal, by position key; infinity when unreachable
+  std::unordered_map<std::int64_t, double> geodesic;
+  const auto distance_at = [&](const Vec3f& p) {
+    const auto [it, fresh] = geodesic.try_emplace(position_key(p), 0.0);
+    if (fresh) it->second = navmesh.distance_to_nearest(p, goals_m).value_or(HUGE_VAL);
+    return it->second;
+  };
+  const double start_distance = distance_at(body.state().position_m);
+  if (std::isinf(start_distance)) return std::nullopt;
+  if (start_distance <= config.goal_radius_m) return std::vector<Action>{};
 
-std::vector<float> ActionPlanner::distance_to_goals(const std::vector<std::uint8_t>& goal) const {
-  std::vector<float> distance(grid_.node_count(), kUnreached);
-  using Item = std::pair<float, sim::NavNodeId>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  for (sim::NavNodeId n = 0; n < static_cast<sim::NavNodeId>(goal.size()); ++n) {
-    if (goal[n]) queue.push({distance[n] = 0.0f, n});
-  }
-  while (!queue.empty()) {
-    const float d = queue.top().first;
-    const sim::NavNodeId n = queue.top().second;
-    queue.pop();
-    if (d > distance[n]) continue;
-    grid_.for_each_neighbor(n, [&](sim::NavNodeId m, double step_m) {
-      const float through = d + static_cast<float>(step_m);
-      if (through < distance[m]) queue.push({distance[m] = through, m});
-    });
-  }
-  return distance;
-}
-
-std::optional<std::vector<Action>> ActionPlanner::plan(const sim::AgentBody& body, const std::vector<Vec3f>& goals_m,
-                                                       const ActionPlanConfig& config) const {
-  const std::vector<std::uint8_t> goal = goal_nodes(goals_m, config.goal_radius_m);
-  if (goal[body.node()]) return std::vector<Action>{};
-  const std::vector<float> h = distance_to_goals(goal);
-  if (h[body.node()] == kUnreached) return std::nullopt;
   const double turn_deg = body.config().turn_deg, start_yaw = body.state().yaw_deg;
   const int headings = std::max(1, static_cast<int>(std::lround(360.0 / turn_deg)));
   const auto key = [&](const sim::AgentBody& b) {
-    return static_cast<std::int64_t>(b.node()) * 64 + heading_of(b.state().yaw_deg, start_yaw, turn_deg, headings);
+    return position_key(b.state().position_m) * 64 + heading_of(b.state().yaw_deg, start_yaw, turn_deg, headings);
   };
+  const auto heuristic = [&](double distance) { return std::max(0.0, distance - config.goal_radius_m); };
   std::vector<State> states = {{body, 0.0, -1, Action::stop}};
   std::unordered_map<std::int64_t, double> best = {{key(body), 0.0}};
   std::priority_queue<Open> open;
-  open.push({h[body.node()] / kOctileExcess, 0});
+  open.push({heuristic(start_distance), start_distance, 0});
   for (size_t expanded = 0; !open.empty() && expanded < config.max_expansions; ++expanded) {
     const int s = open.top().state;
     open.pop();
     if (states[s].cost_m > best[key(states[s].body)]) continue;  // a cheaper copy was expanded
-    if (goal[states[s].body.node()]) return actions_to(states, s);
+    if (distance_at(states[s].body.state().position_m) <= config.goal_radius_m) return actions_to(states, s);
     for (Action action : {Action::move_forward, Action::turn_left, Action::turn_right}) {
       sim::AgentBody next = states[s].body;
       const double walked = next.path_length_m();
       const sim::StepOutcome outcome = next.apply(action);
-      if (outcome.collided) continue;
+      if (outcome.collided || (action == Action::move_forward && !outcome.moved)) continue;
       const double cost = states[s].cost_m + (action == Action::move_forward ? next.path_length_m() - walked
                                                                               : config.turn_cost_m);
       const auto [it, fresh] = best.try_emplace(key(next), cost);
       if (!fresh && it->second <= cost) continue;
-      if (h[next.node()] == kUnreached) continue;
+      const double distance = distance_at(next.state().position_m);
+      if (std::isinf(distance)) continue;
       it->second = cost;
       states.push_back({next, cost, s, action});
-      open.push({cost + h[next.node()] / kOctileExcess, static_cast<int>(states.size()) - 1});
+      open.push({cost + heuristic(distance), distance, static_cast<int>(states.size()) - 1});
     }
   }
   return std::nullopt;

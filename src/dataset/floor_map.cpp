@@ -4,51 +4,48 @@
 
 #include "stegnav/core/config_fields.hpp"
 #include "stegnav/core/error.hpp"
-#include "stegnav/sim/nav_grid.hpp"
-#include "stegnav/sim/ray_caster.hpp"
+#include "stegnav/sim/navmesh.hpp"
+#include "stegnav/sim/navmesh_raster.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 
 namespace stegnav::dataset {
 namespace {
 
-// the surface the run walked on: its config's nav section, else GOAT's body
-sim::NavGridConfig nav_config_of(const nlohmann::json& nav_section) {
-  sim::NavGridConfig nav;
-  nav.agent_radius_m = 0.17;
-  if (!nav_section.is_object()) return nav;
+constexpr double kMapCell_m = 0.05;
+
+// the surface the run walked on: its config's navmesh section, else GOAT-Bench's
+sim::NavMeshSettings settings_of(const nlohmann::json& navmesh_section) {
+  const sim::NavMeshSettings goat = sim::goat_navmesh_settings();
+  if (!navmesh_section.is_object()) return goat;
   try {
-    sim::NavGridConfig read;
-    read_config_fields(nav_section, "manifest.json: config", &read, "nav");
+    sim::NavMeshSettings read = goat;
+    read_config_fields(navmesh_section, "manifest.json: config", &read, "navmesh");
     read.validate();
     return read;
   } catch (const Error&) {
-    return nav;
+    return goat;
   }
 }
 
 }  // namespace
 
-std::string floor_map_key(const std::string& mesh_path, const nlohmann::json& nav_section) {
-  return cat(mesh_path, "|", config_to_json(nav_config_of(nav_section)).dump());
+std::string floor_map_key(const std::string& mesh_path, const nlohmann::json& navmesh_section) {
+  return cat(mesh_path, "|", config_to_json(settings_of(navmesh_section)).dump());
 }
 
-FloorMap load_floor_map(const std::string& mesh_path, const nlohmann::json& nav_section) {
-  const sim::NavGridConfig nav = nav_config_of(nav_section);
+FloorMap load_floor_map(const std::string& mesh_path, const nlohmann::json& navmesh_section) {
+  const sim::NavMeshSettings settings = settings_of(navmesh_section);
   sim::SceneLoadOptions options;
   options.load_textures = false;
   const sim::SceneAssetPtr asset = sim::load_scene(mesh_path, options);
-  const sim::RayCaster caster(asset);
-  const sim::NavGrid grid = sim::NavGrid::build(caster, nav);
+  const std::shared_ptr<const sim::NavMesh> navmesh =
+      sim::navmesh_for_scene(asset->mesh, mesh_path, asset->name, settings, sim::NavMeshSource::automatic).navmesh;
+  const sim::NavMeshRaster raster(*navmesh, sim::NavLattice::covering(navmesh->bounds_m(), kMapCell_m));
   FloorMap map;
-  map.origin_x_m = grid.origin_xz_m().x();
-  map.origin_z_m = grid.origin_xz_m().y();
-  map.cell_m = grid.config().cell_size_m;
-  for (int z = 0; z < grid.columns_z(); ++z) {
-    for (int x = 0; x < grid.columns_x(); ++x) {
-      const auto [first, last] = grid.column_nodes(x, z);
-      for (sim::NavNodeId n = first; n < last; ++n) map.cells.push_back({x, z, grid.floor_height_m(n)});
-    }
-  }
+  map.origin_x_m = raster.lattice().origin_xz_m.x();
+  map.origin_z_m = raster.lattice().origin_xz_m.y();
+  map.cell_m = raster.lattice().spacing_m;
+  raster.for_each([&](int i, int j, const sim::NavSample& s) { map.cells.push_back({i, j, s.y_m}); });
   // instance boxes from the render triangles
   const TriangleMesh& mesh = asset->mesh;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {

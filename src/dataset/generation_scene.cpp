@@ -23,13 +23,6 @@ std::string name_of_folder(const std::string& folder) {
 
 }  // namespace
 
-sim::NavGridConfig goat_nav_config() {
-  sim::NavGridConfig config;
-  config.agent_radius_m = 0.17;
-  config.agent_height_m = 1.41;
-  return config;
-}
-
 GenerationScene::GenerationScene(const std::string& scene_dir, std::string scene_id, const SceneGoalConfig& config)
     : scene_id_(std::move(scene_id)), config_(config) {
   const auto start = std::chrono::steady_clock::now();
@@ -38,8 +31,10 @@ GenerationScene::GenerationScene(const std::string& scene_dir, std::string scene
   name_ = name_of_folder(folder_name_);
   const std::string base = (std::filesystem::path(scene_dir) / name_).string();
   info_ = scene::read_scene_info(base + ".scene_info.json");
-  caster_ = std::make_shared<const sim::RayCaster>(sim::load_scene(base + ".glb"));
-  grid_ = std::make_shared<const sim::NavGrid>(sim::NavGrid::build(*caster_, config_.nav));
+  const sim::SceneAssetPtr asset = sim::load_scene(base + ".glb");
+  caster_ = std::make_shared<const sim::RayCaster>(asset);
+  navmesh_ = sim::navmesh_for_scene(asset->mesh, base + ".glb", asset->name, config_.navmesh, config_.navmesh_source)
+                 .navmesh;
   load_seconds_ = seconds_since(start);
 
   const auto views_start = std::chrono::steady_clock::now();
@@ -47,7 +42,7 @@ GenerationScene::GenerationScene(const std::string& scene_dir, std::string scene
   std::vector<std::vector<ViewCell>> cells;
   for (const scene::ObjectInfo& object : info_.objects) {
     objects.push_back(std::make_shared<const ObjectVisibility>(caster_, object.id));
-    cells.push_back(view_cells(*grid_, objects.back()->box(), config_.views));
+    cells.push_back(view_cells(*navmesh_, objects.back()->box(), config_.views));
   }
   choose_island(cells);
   measure_goals(std::move(objects), cells);
@@ -60,7 +55,7 @@ void GenerationScene::choose_island(const std::vector<std::vector<ViewCell>>& ce
   std::map<int, size_t> objects_on;
   for (const std::vector<ViewCell>& object_cells : cells) {
     std::set<int> islands;
-    for (const ViewCell& cell : object_cells) islands.insert(grid_->island_of(cell.node));
+    for (const ViewCell& cell : object_cells) islands.insert(cell.island);
     for (int island : islands) ++objects_on[island];
   }
   if (objects_on.empty()) throw Error(cat(scene_id_, ": no object has a navigable cell within reach"));
@@ -68,9 +63,6 @@ void GenerationScene::choose_island(const std::vector<std::vector<ViewCell>>& ce
   island_ = std::max_element(objects_on.begin(), objects_on.end(), [](const auto& a, const auto& b) {
               return a.second < b.second || (a.second == b.second && a.first > b.first);
             })->first;
-  for (sim::NavNodeId node = 0; node < static_cast<sim::NavNodeId>(grid_->node_count()); ++node) {
-    if (grid_->island_of(node) == island_) island_nodes_.push_back(node);
-  }
 }
 
 void GenerationScene::measure_goals(std::vector<std::shared_ptr<const ObjectVisibility>> objects,
@@ -81,7 +73,7 @@ void GenerationScene::measure_goals(std::vector<std::shared_ptr<const ObjectVisi
     goal.id = goal_object_id(goal.object->category, goal.object->id);
     goal.visibility = objects[i];
     for (const ViewCell& cell : cells[i]) {
-      if (grid_->island_of(cell.node) != island_) continue;
+      if (cell.island != island_) continue;
       bool kept = false;
       const ViewPoint point = measure_view_point(*goal.visibility, cell.position_m, config_.views, &kept);
       if (kept) goal.view_points.push_back(point);

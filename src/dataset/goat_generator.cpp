@@ -8,7 +8,6 @@
 #include "goat_targets.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"
-#include "stegnav/sim/geodesic.hpp"
 
 namespace stegnav::dataset {
 namespace {
@@ -51,11 +50,13 @@ std::vector<Vec3f> first_goal_points(const GoatTargets& targets, const Subtask& 
 }
 
 std::optional<AgentPose> draw_start(const GenerationScene& scene, const std::vector<Vec3f>& first_goal,
-                                    const GoatGeneratorConfig& config, sim::GeodesicPlanner* planner,
+                                    const GoatGeneratorConfig& config, sim::NavMeshQuery* navmesh,
                                     std::mt19937_64* rng) {
   for (int attempt = 0; attempt < config.start_tries; ++attempt) {
-    const Vec3f p = scene.grid().position_of(pick(scene.island_nodes(), rng));
-    const std::optional<double> d0 = planner->distance_to_nearest(p, first_goal);
+    const std::optional<Vec3f> drawn = navmesh->random_point(rng, scene.island());
+    if (!drawn) continue;
+    const Vec3f p = *drawn;
+    const std::optional<double> d0 = navmesh->distance_to_nearest(p, first_goal);
     if (!d0 || *d0 < config.min_start_distance_m) continue;
     const double yaw = std::uniform_real_distribution<double>(-180.0, 180.0)(*rng);
     return AgentPose{p, camera_rotation_xyzw(yaw, 0.0)};
@@ -65,14 +66,12 @@ std::optional<AgentPose> draw_start(const GenerationScene& scene, const std::vec
 
 // Every subtask has a view point reachable from the start (a bug otherwise:
 // all goals are on the start's island).
-void check_reachable(const GenerationScene& scene, const GoatFile& file, const GoatEpisode& episode) {
-  const std::vector<float> field = sim::grid_distance_field(scene.grid(), scene.grid().node_at(episode.start.position_m));
+void check_reachable(const GenerationScene& scene, const GoatFile& file, const GoatEpisode& episode,
+                     sim::NavMeshQuery* navmesh) {
   for (size_t t = 0; t < episode.tasks.size(); ++t) {
-    bool reachable = false;
-    for (const Vec3f& p : view_point_positions(accepted_instances(file, episode, t))) {
-      const sim::NavNodeId node = scene.grid().node_at(p);
-      reachable = reachable || (node != sim::kNoNavNode && std::isfinite(field[node]));
-    }
+    const bool reachable =
+        navmesh->distance_to_nearest(episode.start.position_m, view_point_positions(accepted_instances(file, episode, t)))
+            .has_value();
     STEGNAV_CHECK(reachable, cat(scene.scene_id(), ": episode ", episode.episode_id.str(), ": subtask ", t,
                                  " has no view point reachable from the start"));
   }
@@ -81,11 +80,12 @@ void check_reachable(const GenerationScene& scene, const GoatFile& file, const G
 // Whether the oracle solves the episode alone in a file with its goals.
 // (its records are appended to report->oracle_records when it does).
 bool oracle_solves(const GenerationScene& scene, const GoatEpisode& episode, const GoatGeneratorConfig& config,
-                   GoatTargets* targets, std::mt19937_64* rng, GoatGenerationReport* report) {
+                   GoatTargets* targets, sim::NavMeshQuery* navmesh, std::mt19937_64* rng,
+                   GoatGenerationReport* report) {
   GoatFile file;
   file.episodes = {episode};
   file.goals = used_goals(scene, file.episodes, targets, rng);
-  const std::vector<SubtaskRecord> records = run_oracle(file, episode, scene.grid(), config.oracle);
+  const std::vector<SubtaskRecord> records = run_oracle(file, episode, navmesh, config.oracle);
   if (!all_succeed(records, success_protocol("goat-official"))) {
     ++report->rejected;
     return false;
@@ -97,7 +97,7 @@ bool oracle_solves(const GenerationScene& scene, const GoatEpisode& episode, con
 // Subtasks and a start, drawn again until the oracle solves them (when asked to).
 std::optional<GoatEpisode> draw_episode(GoatEpisode episode, const GenerationScene& scene,
                                         const GoatGeneratorConfig& config, EpisodePlanner* planner,
-                                        GoatTargets* targets, sim::GeodesicPlanner* geodesic, std::mt19937_64* rng,
+                                        GoatTargets* targets, sim::NavMeshQuery* geodesic, std::mt19937_64* rng,
                                         GoatGenerationReport* report) {
   for (int plan = 0; plan < config.plan_tries; ++plan) {
     episode.tasks = planner->plan();
@@ -107,7 +107,7 @@ std::optional<GoatEpisode> draw_episode(GoatEpisode episode, const GenerationSce
       const std::optional<AgentPose> start = draw_start(scene, first_goal, config, geodesic, rng);
       if (!start) break;
       episode.start = *start;
-      if (!config.verify_with_oracle || oracle_solves(scene, episode, config, targets, rng, report)) {
+      if (!config.verify_with_oracle || oracle_solves(scene, episode, config, targets, geodesic, rng, report)) {
         planner->commit();
         return episode;
       }
@@ -141,7 +141,7 @@ GoatFile generate_goat_file(const GenerationScene& scene, const GoatGeneratorCon
   GoatTargets targets(scene, config.images, images);
   if (targets.categories().empty()) throw Error(cat(scene.scene_id(), ": no goal to make episodes of"));
   EpisodePlanner planner(&targets, config, &rng);
-  sim::GeodesicPlanner geodesic(scene.grid());
+  sim::NavMeshQuery geodesic(scene.navmesh());
   GoatGenerationReport made;
   GoatFile file;
   for (int e = 0; e < config.episodes; ++e) {
@@ -159,7 +159,7 @@ GoatFile generate_goat_file(const GenerationScene& scene, const GoatGeneratorCon
   }
   file.goals = used_goals(scene, file.episodes, &targets, &rng);
   validate_goat_file(file);
-  for (const GoatEpisode& episode : file.episodes) check_reachable(scene, file, episode);
+  for (const GoatEpisode& episode : file.episodes) check_reachable(scene, file, episode, &geodesic);
   made.images = targets.images_rendered();
   made.image_seconds = targets.image_seconds();
   made.describable = targets.describable();

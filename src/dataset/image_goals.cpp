@@ -1,5 +1,6 @@
 #include "stegnav/dataset/image_goals.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -14,16 +15,19 @@ double uniform(std::mt19937_64* rng, double lo, double hi) { return std::uniform
 
 // A random camera position above the island within the distance band, or
 // nullopt when the drawn point is not on the island.
-std::optional<Vec3f> draw_position(const GenerationScene& scene, const Vec3f& centre, const ImageGoalConfig& config,
-                                   std::mt19937_64* rng) {
+std::optional<Vec3f> draw_position(const GenerationScene& scene, sim::NavMeshQuery* navmesh, const Vec3f& centre,
+                                   const ImageGoalConfig& config, std::mt19937_64* rng) {
   const double angle = uniform(rng, -kPi, kPi);
   const double distance = uniform(rng, config.min_distance_m, config.max_distance_m);
   const Vec3f p(centre.x() + static_cast<float>(distance * std::cos(angle)), centre.y(),
                 centre.z() + static_cast<float>(distance * std::sin(angle)));
-  // a floor level at most 2 m under the object centre
-  const sim::NavNodeId node = scene.grid().node_at(Vec3f(p.x(), centre.y() - 1.0f, p.z()), 1.5);
-  if (node == sim::kNoNavNode || scene.grid().island_of(node) != scene.island()) return std::nullopt;
-  const float floor_m = scene.grid().floor_height_m(node);
+  // the island's surface right under p, at most 2.5 m under the object centre
+  const Vec3f probe(p.x(), centre.y() - 1.0f, p.z());
+  const std::optional<Vec3f> floor = navmesh->snap_point(probe, scene.island());
+  if (!floor || std::hypot(floor->x() - p.x(), floor->z() - p.z()) > 1e-2f || std::abs(floor->y() - probe.y()) > 1.5f) {
+    return std::nullopt;
+  }
+  const float floor_m = floor->y();
   return Vec3f(p.x(), floor_m + static_cast<float>(uniform(rng, config.min_camera_height_m, config.max_camera_height_m)),
                p.z());
 }
@@ -77,9 +81,10 @@ std::vector<ImageGoal> make_image_goals(const GenerationScene& scene, const Scen
   std::vector<ImageGoal> goals;
   const ObjectVisibility& object = *goal.visibility;
   const Vec3f centre = object.box().center_m();
+  sim::NavMeshQuery navmesh(scene.navmesh());
   for (int attempt = 0; attempt < config.tries && static_cast<int>(goals.size()) < config.images_per_instance;
        ++attempt) {
-    const std::optional<Vec3f> position = draw_position(scene, centre, config, rng);
+    const std::optional<Vec3f> position = draw_position(scene, &navmesh, centre, config, rng);
     if (!position) continue;
     Camera camera = draw_camera(*position, centre, config, rng);
     // a cheap preview first, then the full image

@@ -4,7 +4,6 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"
-#include "stegnav/sim/geodesic.hpp"
 
 namespace stegnav::dataset {
 namespace {
@@ -39,12 +38,12 @@ std::vector<ObjectNavGoal> category_goals(const GenerationScene& scene, const st
 }
 
 // Whether the oracle reaches the episode's goal.
-bool oracle_solves(const GenerationScene& scene, const std::string& key, const std::vector<ObjectNavGoal>& goals,
-                   const ObjectNavEpisode& episode, const ObjectNavGeneratorConfig& config,
+bool oracle_solves(const std::string& key, const std::vector<ObjectNavGoal>& goals, const ObjectNavEpisode& episode,
+                   const ObjectNavGeneratorConfig& config, sim::NavMeshQuery* navmesh,
                    ObjectNavGenerationReport* report) {
   ObjectNavFile file;
   file.goals_by_category[key] = goals;
-  const std::vector<SubtaskRecord> records = run_oracle(file, episode, scene.grid(), config.oracle);
+  const std::vector<SubtaskRecord> records = run_oracle(file, episode, navmesh, config.oracle);
   if (!all_succeed(records, success_protocol("goat-official"))) {
     ++report->rejected;
     return false;
@@ -55,7 +54,7 @@ bool oracle_solves(const GenerationScene& scene, const std::string& key, const s
 
 // Draws a start; fills the episode's pose and distances, false when none qualifies.
 bool draw_start(const GenerationScene& scene, const std::string& key, const std::vector<ObjectNavGoal>& goals,
-                const ObjectNavGeneratorConfig& config, sim::GeodesicPlanner* planner, std::mt19937_64* rng,
+                const ObjectNavGeneratorConfig& config, sim::NavMeshQuery* planner, std::mt19937_64* rng,
                 ObjectNavEpisode* episode, ObjectNavGenerationReport* report) {
   std::vector<Vec3f> points;
   std::vector<size_t> owner;
@@ -65,10 +64,10 @@ bool draw_start(const GenerationScene& scene, const std::string& key, const std:
       owner.push_back(g);
     }
   }
-  const std::vector<sim::NavNodeId>& nodes = scene.island_nodes();
-  std::uniform_int_distribution<size_t> node_index(0, nodes.size() - 1);
   for (int attempt = 0; attempt < config.start_tries; ++attempt) {
-    const Vec3f p = scene.grid().position_of(nodes[node_index(*rng)]);
+    const std::optional<Vec3f> drawn = planner->random_point(rng, scene.island());
+    if (!drawn) continue;
+    const Vec3f p = *drawn;
     size_t nearest = 0;
     const std::optional<double> d = planner->distance_to_nearest(p, points, &nearest);
     if (!d || *d < config.min_geodesic_m || *d > config.max_geodesic_m) continue;
@@ -77,7 +76,7 @@ bool draw_start(const GenerationScene& scene, const std::string& key, const std:
     episode->geodesic_distance_m = *d;
     episode->euclidean_distance_m = (points[nearest] - p).norm();
     episode->closest_goal_object_id = goals[owner[nearest]].object_id;
-    if (!config.verify_with_oracle || oracle_solves(scene, key, goals, *episode, config, report)) return true;
+    if (!config.verify_with_oracle || oracle_solves(key, goals, *episode, config, planner, report)) return true;
   }
   return false;
 }
@@ -94,7 +93,7 @@ ObjectNavFile generate_objectnav_file(const GenerationScene& scene, const Object
     throw Error(cat(scene.scene_id(), ": none of ObjectNav's six categories has a reachable instance"));
   }
   std::mt19937_64 rng(seed);
-  sim::GeodesicPlanner planner(scene.grid());
+  sim::NavMeshQuery planner(scene.navmesh());
   ObjectNavFile file;
   for (int e = 0; e < config.episodes; ++e) {
     ObjectNavEpisode episode;

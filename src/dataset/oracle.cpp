@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "stegnav/core/error.hpp"
-#include "stegnav/sim/geodesic.hpp"
 
 namespace stegnav::dataset {
 namespace {
@@ -12,8 +11,8 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // One subtask: plans the body's actions to the goals, plays them, stops.
-SubtaskRecord run_subtask(sim::AgentBody* body, const std::vector<Vec3f>& goals, sim::GeodesicPlanner* geodesic,
-                          const ActionPlanner& planner, const OracleConfig& config) {
+SubtaskRecord run_subtask(sim::AgentBody* body, const std::vector<Vec3f>& goals, const OracleConfig& config) {
+  sim::NavMeshQuery* geodesic = &body->navmesh();
   SubtaskRecord record;
   const std::optional<double> d0 = geodesic->distance_to_nearest(body->state().position_m, goals);
   STEGNAV_CHECK(d0.has_value(), "oracle: the subtask's goal is unreachable");
@@ -23,7 +22,7 @@ SubtaskRecord run_subtask(sim::AgentBody* body, const std::vector<Vec3f>& goals,
   plan_config.goal_radius_m = config.stop_distance_m;
   plan_config.max_expansions = config.max_expansions;
   // no plan: it gives up where it stands
-  const std::vector<Action> actions = planner.plan(*body, goals, plan_config).value_or(std::vector<Action>{});
+  const std::vector<Action> actions = plan_actions(*body, goals, plan_config).value_or(std::vector<Action>{});
   for (Action action : actions) {
     if (record.steps + 1 >= config.max_steps) break;  // keep one step for the stop
     body->apply(action);
@@ -36,11 +35,11 @@ SubtaskRecord run_subtask(sim::AgentBody* body, const std::vector<Vec3f>& goals,
   return record;
 }
 
-sim::AgentBody start_body(const sim::NavGrid& grid, const OracleConfig& config, const AgentPose& start) {
+sim::AgentBody start_body(sim::NavMeshQuery* navmesh, const OracleConfig& config, const AgentPose& start) {
   sim::AgentState state;
   state.position_m = start.position_m;
   state.yaw_deg = yaw_deg_from_quat(quat_from_xyzw(start.rotation_xyzw));
-  return sim::AgentBody(grid, config.body, state);
+  return sim::AgentBody(navmesh, config.body, state);
 }
 
 }  // namespace
@@ -52,15 +51,13 @@ bool all_succeed(const std::vector<SubtaskRecord>& records, const SuccessProtoco
   return true;
 }
 
-std::vector<SubtaskRecord> run_oracle(const GoatFile& file, const GoatEpisode& episode, const sim::NavGrid& grid,
+std::vector<SubtaskRecord> run_oracle(const GoatFile& file, const GoatEpisode& episode, sim::NavMeshQuery* navmesh,
                                       const OracleConfig& config) {
-  sim::GeodesicPlanner geodesic(grid);
-  const ActionPlanner planner(grid);
-  sim::AgentBody body = start_body(grid, config, episode.start);
+  sim::AgentBody body = start_body(navmesh, config, episode.start);
   std::vector<SubtaskRecord> records;
   for (size_t t = 0; t < episode.tasks.size(); ++t) {
     SubtaskRecord record =
-        run_subtask(&body, view_point_positions(accepted_instances(file, episode, t)), &geodesic, planner, config);
+        run_subtask(&body, view_point_positions(accepted_instances(file, episode, t)), config);
     record.scene_id = episode.scene_id;
     record.episode_id = episode.episode_id;
     record.subtask_index = static_cast<int>(t);
@@ -71,15 +68,13 @@ std::vector<SubtaskRecord> run_oracle(const GoatFile& file, const GoatEpisode& e
 }
 
 std::vector<SubtaskRecord> run_oracle(const ObjectNavFile& file, const ObjectNavEpisode& episode,
-                                      const sim::NavGrid& grid, const OracleConfig& config) {
-  sim::GeodesicPlanner geodesic(grid);
-  const ActionPlanner planner(grid);
-  sim::AgentBody body = start_body(grid, config, episode.start);
+                                      sim::NavMeshQuery* navmesh, const OracleConfig& config) {
+  sim::AgentBody body = start_body(navmesh, config, episode.start);
   std::vector<Vec3f> goals;
   for (const ObjectNavGoal& goal : episode_goals(file, episode)) {
     for (const ViewPoint& view : goal.view_points) goals.push_back(view.agent_state.position_m);
   }
-  SubtaskRecord record = run_subtask(&body, goals, &geodesic, planner, config);
+  SubtaskRecord record = run_subtask(&body, goals, config);
   record.scene_id = episode.scene_id;
   record.episode_id = episode.episode_id;
   return {record};

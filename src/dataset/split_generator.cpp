@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stegnav/core/config_fields.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/core/version.hpp"
@@ -155,7 +156,7 @@ nlohmann::json to_json(const SplitGenerationReport& report, const SplitGenerator
           {"kind", to_string(config.kind)},
           {"seed", config.seed},
           {"episodes_per_scene", config.episodes_per_scene},
-          {"agent_radius_m", config.goals.nav.agent_radius_m},
+          {"navmesh", config_to_json(config.goals.navmesh)},
           {"scenes", report.scenes.size()},
           {"episodes", episodes},
           {"subtasks", subtasks},

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "stegnav/dataset/camera_rotation.hpp"
+#include "stegnav/sim/navmesh_raster.hpp"
 
 namespace stegnav::dataset {
 namespace {
@@ -17,27 +18,27 @@ double footprint_distance_m(const Box3f& box, float x, float z) {
 
 }  // namespace
 
-std::vector<ViewCell> view_cells(const sim::NavGrid& grid, const Box3f& box, const ViewPointConfig& config) {
+std::vector<ViewCell> view_cells(const sim::NavMesh& navmesh, const Box3f& box, const ViewPointConfig& config) {
   const Vec3f centre = box.center_m();
   const double s = config.spacing_m;
   const int reach_x = static_cast<int>(std::ceil((0.5 * box.size_m().x() + config.distance_m) / s));
   const int reach_z = static_cast<int>(std::ceil((0.5 * box.size_m().z() + config.distance_m) / s));
+  // lattice points centre + (i, j) * s, for |i| <= reach_x, |j| <= reach_z
+  sim::NavLattice lattice;
+  lattice.spacing_m = s;
+  lattice.origin_xz_m = Vec2f(static_cast<float>(centre.x() - (reach_x + 0.5) * s),
+                              static_cast<float>(centre.z() - (reach_z + 0.5) * s));
+  lattice.size_x = 2 * reach_x + 1;
+  lattice.size_z = 2 * reach_z + 1;
+  const sim::NavMeshRaster raster(navmesh, lattice);
   const float lowest = box.min_m.y() - static_cast<float>(config.max_floor_below_m);
   const float highest = box.min_m.y() + 0.2f;
   std::vector<ViewCell> cells;
-  for (int i = -reach_x; i <= reach_x; ++i) {
-    for (int j = -reach_z; j <= reach_z; ++j) {
-      const float x = centre.x() + static_cast<float>(i * s), z = centre.z() + static_cast<float>(j * s);
-      if (footprint_distance_m(box, x, z) > config.distance_m) continue;
-      int column_x = 0, column_z = 0;
-      if (!grid.column_at(Vec3f(x, 0.0f, z), &column_x, &column_z)) continue;
-      const auto [first, last] = grid.column_nodes(column_x, column_z);
-      for (sim::NavNodeId node = first; node < last; ++node) {
-        const float floor_m = grid.floor_height_m(node);
-        if (floor_m >= lowest && floor_m <= highest) cells.push_back({Vec3f(x, floor_m, z), node});
-      }
-    }
-  }
+  raster.for_each([&](int i, int j, const sim::NavSample& sample) {
+    const Vec3f p = raster.position_m(i, j, sample);
+    if (footprint_distance_m(box, p.x(), p.z()) > config.distance_m) return;
+    if (sample.y_m >= lowest && sample.y_m <= highest) cells.push_back({p, sample.island});
+  });
   return cells;
 }
 

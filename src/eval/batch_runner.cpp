@@ -274,7 +274,7 @@ results::RunSummary run_evaluation(const EvalOptions& options) {
     auto& slot = scenes[mesh];
     if (!slot) {
       slot = std::make_shared<const SceneResources>(
-          load_scene_resources(mesh, config.nav, config.navmesh,
+          load_scene_resources(mesh, config.navmesh,
                                config.navmesh_source == "bake" ? sim::NavMeshSource::bake : sim::NavMeshSource::automatic,
                                config.detector.structural_categories));
     }

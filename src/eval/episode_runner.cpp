@@ -35,14 +35,12 @@ nlohmann::json to_json(const agent::DecisionRecord& d) {
 
 }  // namespace
 
-SceneResources load_scene_resources(const std::string& mesh_path, const sim::NavGridConfig& nav,
-                                    const sim::NavMeshSettings& navmesh, sim::NavMeshSource navmesh_source,
+SceneResources load_scene_resources(const std::string& mesh_path, const sim::NavMeshSettings& navmesh, sim::NavMeshSource navmesh_source,
                                     const std::vector<std::string>& structural_categories) {
   SceneResources r;
   r.mesh_path = mesh_path;
   sim::SceneAssetPtr asset = sim::load_scene(mesh_path);
   r.caster = std::make_shared<const sim::RayCaster>(asset);
-  r.grid = std::make_shared<const sim::NavGrid>(sim::NavGrid::build(*r.caster, nav));
   const sim::SceneNavMesh made = sim::navmesh_for_scene(asset->mesh, mesh_path, asset->name, navmesh, navmesh_source);
   r.navmesh = made.navmesh;
   r.navmesh_file = made.file;
@@ -110,7 +108,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
   const dataset::GoatEpisode& episode = *input.episode;
   EpisodeRun run;
   run.trace = nlohmann::json::array();
-  sim::Simulator simulator(scene.caster, scene.grid, settings.simulator);
+  sim::Simulator simulator(scene.caster, scene.navmesh, settings.simulator);
   perception::SimulatedDetector detector(settings.detector, scene.vocabulary);
   sim::AgentState start;
   start.position_m = episode.start.position_m;

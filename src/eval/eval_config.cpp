@@ -15,14 +15,10 @@ EvalConfig::EvalConfig() {
   simulator.camera.hfov_deg = 120.0;
   simulator.body.sensor_height_m = 1.5;
   simulator.render.threads = 1;
-  nav.agent_radius_m = 0.17;  // GOAT-Bench's body
   // GOAT-Bench rebakes every scene's navmesh for its agent with a 0.1 m
   // climb and 0.05 m cells in height (goat_bench/task/simulator.py, its
   // experiment configs; docs/navigation.md)
-  navmesh.agent_radius_m = 0.17;
-  navmesh.agent_height_m = 1.41;
-  navmesh.agent_max_climb_m = 0.1;
-  navmesh.cell_height_m = 0.05;
+  navmesh = sim::goat_navmesh_settings();
   // mapping keeps pace with rendering: at 1280x1280 every 20th pixel samples
   // the frame as densely as every 4th at 256x256 (docs/mapping.md)
   stegnav.occupancy.pixel_stride = 20;
@@ -50,6 +46,7 @@ void EvalConfig::serialize(Archive* a) {
     g->field("tilt_deg", &simulator.body.tilt_deg);
     g->field("min_pitch_deg", &simulator.body.min_pitch_deg);
     g->field("max_pitch_deg", &simulator.body.max_pitch_deg);
+    g->field("allow_sliding", &simulator.body.allow_sliding);
   });
   a->group("render", [this](auto* g) {
     g->field("max_depth_m", &simulator.render.max_depth_m);
@@ -59,7 +56,6 @@ void EvalConfig::serialize(Archive* a) {
         "renderer", &simulator.renderer, [](sim::RendererKind k) { return sim::to_string(k); },
         [](const std::string& name) { return sim::parse_renderer_kind(name); });
   });
-  a->section("nav", &nav);
   a->section("navmesh", &navmesh);
   a->field("navmesh_source", &navmesh_source, [](const std::string& v) { return v == "auto" || v == "bake"; },
            "auto or bake");
@@ -77,7 +73,6 @@ EvalConfig read_eval_config(const nlohmann::json& json, const std::string& sourc
   fields.finish();
   try {
     c.simulator.validate();
-    c.nav.validate();
     c.navmesh.validate();
   } catch (const Error& e) {
     throw Error(cat(source, ": ", e.what()));

@@ -15,10 +15,9 @@ agent::SubtaskOutcome OracleAgent::run_subtask(const Query& query, agent::Embodi
   record.goal = "oracle";
   record.goal_kind = "oracle";
   record.prompts = nlohmann::json::array();
-  const dataset::ActionPlanner planner(simulator_->grid());
   dataset::ActionPlanConfig config;
   config.goal_radius_m = stop_distance_m_;
-  const std::optional<std::vector<Action>> plan = planner.plan(simulator_->body(), goals_m_, config);
+  const std::optional<std::vector<Action>> plan = dataset::plan_actions(simulator_->body(), goals_m_, config);
   if (plan) {
     for (Action action : *plan) {
       if (body.actions_left() <= 1) break;  // keep one for the stop

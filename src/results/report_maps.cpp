@@ -17,7 +17,7 @@ SubtaskPictures ReportMapDrawer::draw(const ReportRun& run, size_t position, Rep
     return pictures;
   }
   const nlohmann::json& config = run.table.manifest.config;
-  const nlohmann::json nav = config.is_object() && config.contains("nav") ? config.at("nav") : nlohmann::json();
+  const nlohmann::json nav = config.is_object() && config.contains("navmesh") ? config.at("navmesh") : nlohmann::json();
   std::string mesh;
   try {
     mesh = dataset::resolve_scene_mesh(run.table.manifest.scenes_dir, s.result.record.scene_id);

@@ -288,9 +288,9 @@ std::string trace_stem(const std::string& scene_id, const std::string& episode_i
   return name;
 }
 
-// the "nav" section of a run's config, null when it has none
+// the "navmesh" section of a run's config, null when it has none
 nlohmann::json run_nav_section(const Manifest& manifest) {
-  return manifest.config.is_object() && manifest.config.contains("nav") ? manifest.config.at("nav") : nlohmann::json();
+  return manifest.config.is_object() && manifest.config.contains("navmesh") ? manifest.config.at("navmesh") : nlohmann::json();
 }
 
 class MapSceneCache {

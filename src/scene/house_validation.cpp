@@ -6,10 +6,13 @@
 
 #include "house_visibility.hpp"
 #include "stegnav/core/error.hpp"
+#include "stegnav/sim/navmesh_raster.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 
 namespace stegnav::scene {
 namespace {
+
+constexpr double kRoomSampling_m = 0.05;  // the room check's navmesh samples
 
 Box3f shrunk(const Box3f& box, float by_m) {
   Box3f out;
@@ -66,9 +69,9 @@ void check_intersections(const HouseLayout& layout, const HouseMesh& house, cons
   }
 }
 
-// (c): every room has floor-level nodes inside its walls and no pocket of
-// them (outside the object footprints) off the largest island.
-void check_rooms(const HouseLayout& layout, const HouseMesh& house, const sim::NavGrid& grid,
+// (c): every room has floor-level navmesh inside its walls and no pocket of
+// it (outside the object footprints) off the largest island.
+void check_rooms(const HouseLayout& layout, const HouseMesh& house, const sim::NavMesh& navmesh,
                  const HouseMeshConfig& mesh_config, const HouseValidationConfig& config,
                  std::vector<HouseProblem>* problems) {
   const auto& rooms = layout.plan.rooms;
@@ -81,19 +84,20 @@ void check_rooms(const HouseLayout& layout, const HouseMesh& house, const sim::N
     return false;
   };
   std::vector<size_t> total(rooms.size(), 0);
-  std::vector<std::map<int, size_t>> pockets(rooms.size());  // per room: island -> nodes, islands > 0
+  std::vector<std::map<int, size_t>> pockets(rooms.size());  // per room: island -> samples, islands > 0
   const float inset = 0.5f * mesh_config.wall_thickness_m;
-  for (sim::NavNodeId node = 0; node < static_cast<sim::NavNodeId>(grid.node_count()); ++node) {
-    const Vec3f p = grid.position_of(node);
-    if (std::abs(p.y()) > config.floor_level_m || under_object(p)) continue;
+  const sim::NavMeshRaster raster(navmesh, sim::NavLattice::covering(navmesh.bounds_m(), kRoomSampling_m));
+  raster.for_each([&](int i, int j, const sim::NavSample& sample) {
+    const Vec3f p = raster.position_m(i, j, sample);
+    if (std::abs(p.y()) > config.floor_level_m || under_object(p)) return;
     for (size_t r = 0; r < rooms.size(); ++r) {
       if (!rooms[r].rect.contains(Vec2f(p.x(), p.z()), inset)) continue;
       ++total[r];
-      if (grid.island_of(node) != 0) ++pockets[r][grid.island_of(node)];
+      if (sample.island != 0) ++pockets[r][sample.island];
       break;
     }
-  }
-  const double cell_m2 = grid.config().cell_size_m * grid.config().cell_size_m;
+  });
+  const double cell_m2 = raster.cell_area_m2();
   for (size_t r = 0; r < rooms.size(); ++r) {
     const std::string room = cat("room ", r, " (", to_string(rooms[r].type), ")");
     if (total[r] == 0) {
@@ -104,7 +108,7 @@ void check_rooms(const HouseLayout& layout, const HouseMesh& house, const sim::N
     for (const auto& [island, nodes] : pockets[r]) {
       if (nodes * cell_m2 < config.max_pocket_m2) continue;
       problems->push_back({HouseCheck::room_cut_off, -1, -1, static_cast<int>(r),
-                           cat(room, ": ", nodes, " of its ", total[r], " navigable cells (", nodes * cell_m2,
+                           cat(room, ": ", nodes, " of its ", total[r], " navigable samples (", nodes * cell_m2,
                                " m2, island ", island, ") are cut off from the largest island")});
     }
   }
@@ -124,7 +128,7 @@ std::string to_string(HouseCheck check) {
 }
 
 void HouseValidationConfig::validate() const {
-  nav.validate();
+  navmesh.validate();
   if (!(view_distance_m > 0.0 && view_distance_m <= 10.0)) {
     throw Error(cat("validation: view_distance_m = ", view_distance_m, ": must be in (0, 10]"));
   }
@@ -150,20 +154,20 @@ HouseValidation validate_house(const std::string& name, const HouseLayout& layou
       sim::BvhQuality::medium);
   check_intersections(layout, house, mesh_config, config, &out.problems);
   try {
-    out.grid = std::make_shared<const sim::NavGrid>(sim::NavGrid::build(*out.caster, config.nav));
+    out.navmesh = sim::NavMesh::bake(out.caster->scene().mesh, config.navmesh, name);
   } catch (const Error& e) {
     for (const Room& room : layout.plan.rooms) {
       out.problems.push_back({HouseCheck::room_not_navigable, -1, -1, room.region_id, e.what()});
     }
   }
   out.view_points_m.resize(layout.objects.size());
-  if (out.grid) {
-    out.largest_island_nodes = out.grid->island_count() > 0 ? out.grid->island_size(0) : 0;
-    check_rooms(layout, house, *out.grid, mesh_config, config, &out.problems);
+  if (out.navmesh) {
+    out.largest_island_m2 = out.navmesh->islands().empty() ? 0.0 : out.navmesh->islands().front().area_m2;
+    check_rooms(layout, house, *out.navmesh, mesh_config, config, &out.problems);
     const std::vector<Box3f> bounds = instance_bounds(house);
     for (size_t i = 0; i < layout.objects.size(); ++i) {
       const std::uint32_t id = house.object_instance[i];
-      out.view_points_m[i] = view_points_of(*out.caster, *out.grid, bounds[id], id, config);
+      out.view_points_m[i] = view_points_of(*out.caster, *out.navmesh, bounds[id], id, config);
       if (out.view_points_m[i].empty()) {
         out.problems.push_back({HouseCheck::object_not_seen, static_cast<int>(i), -1, layout.objects[i].region_id,
                                 cat(name_of(layout, house, static_cast<int>(i)), ": no navigable view point within ",

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stegnav/sim/navmesh_raster.hpp"
+
 namespace stegnav::scene {
 namespace {
 
@@ -13,29 +15,22 @@ float distance_to_footprint_m(const Box3f& box, const Vec3f& p) {
   return std::hypot(dx, dz);
 }
 
-// Nodes of the largest island near the box, in column order.
-std::vector<sim::NavNodeId> candidates(const sim::NavGrid& grid, const Box3f& box, const HouseValidationConfig& config) {
+constexpr double kCandidateSpacing_m = 0.05;
+
+// Navmesh points of the largest island near the box, row by row.
+std::vector<Vec3f> candidates(const sim::NavMesh& navmesh, const Box3f& box, const HouseValidationConfig& config) {
   const float reach = static_cast<float>(config.view_distance_m);
-  const float cell = static_cast<float>(grid.config().cell_size_m);
-  const Vec2f origin = grid.origin_xz_m();
-  auto column = [&](float v, float o, int size) {
-    return std::clamp(static_cast<int>(std::floor((v - o) / cell)), 0, size - 1);
-  };
-  const int x0 = column(box.min_m.x() - reach, origin.x(), grid.columns_x());
-  const int x1 = column(box.max_m.x() + reach, origin.x(), grid.columns_x());
-  const int z0 = column(box.min_m.z() - reach, origin.y(), grid.columns_z());
-  const int z1 = column(box.max_m.z() + reach, origin.y(), grid.columns_z());
-  std::vector<sim::NavNodeId> out;
-  for (int z = z0; z <= z1; ++z) {
-    for (int x = x0; x <= x1; ++x) {
-      const auto [first, last] = grid.column_nodes(x, z);
-      for (sim::NavNodeId node = first; node < last; ++node) {
-        if (grid.island_of(node) != 0) continue;
-        const float d = distance_to_footprint_m(box, grid.position_of(node));
-        if (d > 0.0f && d <= reach) out.push_back(node);
-      }
-    }
-  }
+  Box3f window = box;
+  window.min_m -= Vec3f(reach, 0.0f, reach);
+  window.max_m += Vec3f(reach, 0.0f, reach);
+  const sim::NavMeshRaster raster(navmesh, sim::NavLattice::covering(window, kCandidateSpacing_m));
+  std::vector<Vec3f> out;
+  raster.for_each([&](int i, int j, const sim::NavSample& sample) {
+    if (sample.island != 0) return;
+    const Vec3f p = raster.position_m(i, j, sample);
+    const float d = distance_to_footprint_m(box, p);
+    if (d > 0.0f && d <= reach) out.push_back(p);
+  });
   return out;
 }
 
@@ -72,17 +67,16 @@ bool sees(const sim::RayCaster& caster, const Vec3f& eye, const std::vector<Vec3
 
 }  // namespace
 
-std::vector<Vec3f> view_points_of(const sim::RayCaster& caster, const sim::NavGrid& grid, const Box3f& box_m,
+std::vector<Vec3f> view_points_of(const sim::RayCaster& caster, const sim::NavMesh& navmesh, const Box3f& box_m,
                                   std::uint32_t instance, const HouseValidationConfig& config) {
-  const std::vector<sim::NavNodeId> all = candidates(grid, box_m, config);
+  const std::vector<Vec3f> all = candidates(navmesh, box_m, config);
   const std::vector<Vec3f> targets = target_points(box_m);
   const float diagonal = box_m.size_m().norm();
   // an even spread over the candidates when there are more than we try
   const size_t tries = std::min(all.size(), static_cast<size_t>(config.max_view_candidates));
   std::vector<Vec3f> seen;
   for (size_t k = 0; k < tries && seen.size() < static_cast<size_t>(config.view_points_kept); ++k) {
-    const sim::NavNodeId node = all[k * all.size() / tries];
-    const Vec3f feet = grid.position_of(node);
+    const Vec3f& feet = all[k * all.size() / tries];
     const Vec3f eye = feet + Vec3f(0.0f, static_cast<float>(config.camera_height_m), 0.0f);
     if (sees(caster, eye, targets, diagonal, instance)) seen.push_back(feet);
   }

@@ -1,6 +1,8 @@
 #include "stegnav/sim/agent_body.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "stegnav/core/error.hpp"
 
@@ -24,17 +26,19 @@ void AgentBodyConfig::validate() const {
   require_body(max_pitch_deg >= 0.0 && max_pitch_deg <= 90.0, "max_pitch_deg", max_pitch_deg, "[0, 90]");
 }
 
-AgentBody::AgentBody(const NavGrid& grid, AgentBodyConfig config, AgentState start)
-    : grid_(grid), config_(config), state_(start) {
+AgentBody::AgentBody(NavMeshQuery* navmesh, AgentBodyConfig config, AgentState start)
+    : navmesh_(navmesh), config_(config), state_(start) {
+  STEGNAV_CHECK(navmesh_ != nullptr, "AgentBody needs a navmesh query");
   config_.validate();
-  node_ = grid_.node_at(start.position_m, kStartTolerance_m);
-  if (node_ == kNoNavNode) {
-    const Vec3f& p = start.position_m;
-    throw Error(cat(grid_.scene_name(), ": agent start (", p.x(), ", ", p.y(), ", ", p.z(),
-                    ") is not on the navigable grid (no floor within ", kStartTolerance_m,
-                    " m of it in its cell; snap it with NavGrid::snap first)"));
+  const Vec3f& p = start.position_m;
+  const std::optional<Vec3f> snapped = navmesh_->snap_point(p);
+  const bool near = snapped && std::abs(snapped->y() - p.y()) <= kStartTolerance_m &&
+                    std::hypot(snapped->x() - p.x(), snapped->z() - p.z()) <= kStartTolerance_m;
+  if (!near) {
+    throw Error(cat("agent start (", p.x(), ", ", p.y(), ", ", p.z(), ") is not on the navmesh (no navigable point within ",
+                    kStartTolerance_m, " m of it)"));
   }
-  state_.position_m.y() = grid_.floor_height_m(node_);
+  state_.position_m = *snapped;
   state_.yaw_deg = wrap_deg(state_.yaw_deg);
   state_.pitch_deg = std::clamp(state_.pitch_deg, config_.min_pitch_deg, config_.max_pitch_deg);
 }
@@ -65,20 +69,16 @@ StepOutcome AgentBody::apply(Action action) {
 }
 
 StepOutcome AgentBody::move_forward() {
-  // no sliding: the whole straight step must be walkable, else stay put
+  // the step is asked along the floor plane at the feet' height, as Habitat's
+  // move_forward translates the body; the navmesh puts the end on its surface
   const Vec3f target = state_.position_m + static_cast<float>(config_.forward_step_m) *
                                                heading_from_yaw_deg(state_.yaw_deg);
-  const NavNodeId reached = grid_.walk_segment(node_, state_.position_m, target);
-  if (reached == kNoNavNode) {
-    ++collision_count_;
-    return {false, true};
-  }
-  // the feet follow the floor of the cell reached
-  const Vec3f next(target.x(), grid_.floor_height_m(reached), target.z());
-  path_length_m_ += (next - state_.position_m).norm();
-  state_.position_m = next;
-  node_ = reached;
-  return {true, false};
+  const NavStep step = navmesh_->try_step(state_.position_m, target, config_.allow_sliding);
+  const double moved_m = (step.position_m - state_.position_m).norm();
+  if (step.collided) ++collision_count_;
+  path_length_m_ += moved_m;
+  state_.position_m = step.position_m;
+  return {moved_m > 0.0, step.collided};
 }
 
 CameraPose AgentBody::camera_pose() const {

@@ -14,7 +14,6 @@
 #include "navmesh_detour.hpp"
 #include "navmesh_polygons.hpp"
 #include "stegnav/core/error.hpp"
-#include "stegnav/sim/geodesic.hpp"
 #include "stegnav/sim/navmesh.hpp"
 
 namespace stegnav::sim {
@@ -51,7 +50,8 @@ std::optional<float> crossing(const Vec3f& a, const Vec3f& b, const float* c, co
 
 }  // namespace
 
-NavMeshQuery::NavMeshQuery(std::shared_ptr<const NavMesh> navmesh) : navmesh_(std::move(navmesh)) {
+NavMeshQuery::NavMeshQuery(std::shared_ptr<const NavMesh> navmesh)
+    : navmesh_(std::move(navmesh)), polygons_(std::make_unique<PolygonIndex>(*navmesh_->mesh_)) {
   query_ = dtAllocNavMeshQuery();
   if (query_ == nullptr || dtStatusFailed(query_->init(navmesh_->mesh_, kMaxQueryNodes))) {
     dtFreeNavMeshQuery(query_);
@@ -192,7 +192,7 @@ std::optional<Vec3f> NavMeshQuery::random_point(std::mt19937_64* random, int isl
   const std::vector<std::pair<size_t, double>>& cdf =
       island < 0 ? mesh.area_cdf_ : mesh.island_area_cdf_.at(static_cast<size_t>(island));
   if (cdf.empty() || cdf.back().second <= 0.0) return std::nullopt;
-  const PolygonIndex index(*mesh.mesh_);
+  const PolygonIndex& index = *polygons_;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int attempt = 0; attempt < std::max(1, max_tries); ++attempt) {
     // a polygon by area, a detail triangle of it by area, a point of it uniformly

@@ -51,4 +51,13 @@ bool NavMeshSettings::operator==(const NavMeshSettings& o) const {
          filter_walkable_low_height_spans == o.filter_walkable_low_height_spans;
 }
 
+NavMeshSettings goat_navmesh_settings() {
+  NavMeshSettings settings;
+  settings.agent_radius_m = 0.17;
+  settings.agent_height_m = 1.41;
+  settings.agent_max_climb_m = 0.1;
+  settings.cell_height_m = 0.05;
+  return settings;
+}
+
 }  // namespace stegnav::sim

@@ -13,10 +13,11 @@ void SimulatorConfig::validate() const {
   }
 }
 
-Simulator::Simulator(RayCasterPtr caster, std::shared_ptr<const NavGrid> grid, SimulatorConfig config)
-    : caster_(std::move(caster)), grid_(std::move(grid)), config_(std::move(config)) {
-  STEGNAV_CHECK(caster_ != nullptr && grid_ != nullptr, "simulator needs a ray caster and a nav grid");
+Simulator::Simulator(RayCasterPtr caster, std::shared_ptr<const NavMesh> navmesh, SimulatorConfig config)
+    : caster_(std::move(caster)), navmesh_(std::move(navmesh)), config_(std::move(config)) {
+  STEGNAV_CHECK(caster_ != nullptr && navmesh_ != nullptr, "simulator needs a ray caster and a navmesh");
   config_.validate();
+  query_ = std::make_unique<NavMeshQuery>(navmesh_);
   renderer_ = make_renderer(config_.renderer, caster_, config_.render);
 }
 
@@ -28,7 +29,7 @@ const AgentBody& Simulator::body() const {
 Camera Simulator::camera() const { return Camera{config_.camera, body().camera_pose()}; }
 
 Frame Simulator::reset(const AgentState& start) {
-  body_.emplace(*grid_, config_.body, start);
+  body_.emplace(query_.get(), config_.body, start);
   last_outcome_ = {};
   return observe();
 }

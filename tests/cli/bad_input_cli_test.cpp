@@ -378,7 +378,7 @@ TEST_CASE("bad input: a scene with no navigable floor is one line for geodesic a
                          "bare: no navigable floor");
 }
 
-TEST_CASE("bad input: an episode starting off the navigable floor is recorded as failed and the run goes on",
+TEST_CASE("bad input: an episode starting off the navmesh is recorded as failed and the run goes on",
           "[cli]") {
   TempDir dir("stegnav-bad-start");
   json bad = episode(0, 2);
@@ -386,7 +386,7 @@ TEST_CASE("bad input: an episode starting off the navigable floor is recorded as
   const std::string split = house_split(dir.path("episodes"), bad);
   const std::string out = dir.path("run");
   check_recorded_failure(stegnav_in_source(eval_command(house().scenes, split, out)), out, /*episode_crashed=*/true,
-                         0, "agent start (100, 0, 100) is not on the navigable grid");
+                         0, "agent start (100, 0, 100) is not on the navmesh");
   // every subtask of the episode is recorded, failed, with the error
   int lines = 0;
   for (const json& line : read_jsonl(out + "/subtasks.jsonl")) lines += line.at("episode") == "0";

@@ -53,6 +53,7 @@ TEST_CASE("fault injection cli: a whole STEGNav run through a failing server com
   options.mix.dropped = 0.02;
   options.mix.garbled = 0.02;
   options.malformed_from = 100;  // one cut-off 200, on the first attempt of a request from the 101st on
+  options.every_kind_period = 10;  // each kind at least once, whatever requests the run makes
   options.reask_garbled = 0.5;  // so that some calls fall back (each re-ask follows a garbled or unreadable reply)
   options.max_consecutive_faults = 2;
   options.slow_ms = 1800;  // past the client's 1500 ms

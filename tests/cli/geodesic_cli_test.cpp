@@ -1,9 +1,10 @@
-// `stegnav geodesic` and `stegnav navgrid` run as a user would run them.
+// `stegnav geodesic`, `stegnav navmesh` and `stegnav navgrid` run as a user would run them.
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include "stegnav/core/image_io.hpp"
+#include "sim/nav_test_scenes.hpp"
 #include "stegnav/scene/glb_writer.hpp"
 #include "support/eval_runs.hpp"
 #include "support/mesh_builders.hpp"
@@ -191,7 +192,7 @@ TEST_CASE("navmesh cli: --up z turns a z-up mesh y-up; a floor facing down is na
         std::string::npos);
 }
 
-TEST_CASE("navgrid cli: a top-down picture with islands in distinct colours", "[cli]") {
+TEST_CASE("navgrid cli: a top-down picture of the navmesh with islands in distinct colours", "[cli]") {
   const TempDir dir;
   TriangleMesh mesh = make_room(4.0f, 3.0f, 2.5f, 0.1f, Ceiling::none);
   TriangleMesh other = make_room(2.0f, 2.0f, 2.5f, 0.1f, Ceiling::none);
@@ -199,30 +200,68 @@ TEST_CASE("navgrid cli: a top-down picture with islands in distinct colours", "[
   mesh.append(other);
   const std::string scene = write_scene(dir, "rooms", mesh);
   const std::string png = dir.path("map.png");
-  const CommandResult result = run_stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png) +
-                                       " --cell-size 0.1");
+  const CommandResult result =
+      run_stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png) + " --cell 0.1");
   INFO(result.stderr_text);
   REQUIRE(result.exit_code == 0);
   const nlohmann::json summary = nlohmann::json::parse(result.stdout_text);
-  CHECK(summary.at("island_sizes").size() == 2);
+  CHECK(summary.at("island_areas_m2").size() == 2);
+  REQUIRE(summary.at("floors").size() == 1);
   const RgbImage map = read_rgb_image(png);
-  // x from -2.1 to 5.1 and z from -1.6 to 1.6 in 0.1 m cells
-  REQUIRE(map.width() == summary.at("columns_x").get<int>());
-  REQUIRE(map.height() == summary.at("columns_z").get<int>());
-  CHECK(map.width() == 72);
-  CHECK(map.height() == 32);
+  REQUIRE(map.width() == summary.at("squares_x").get<int>());
+  REQUIRE(map.height() == summary.at("squares_z").get<int>());
+  // the navmesh's bounds (x -1.9 .. 4.9, z -1.4 .. 1.4: the rooms less the
+  // 0.1 m radius, to within a 5 cm cell) on multiples of 0.1 m
+  CHECK(map.width() >= 68);
+  CHECK(map.width() <= 70);
+  CHECK(map.height() >= 28);
+  CHECK(map.height() <= 30);
+  const double x0 = summary.at("origin_xz_m")[0].get<double>(), z0 = summary.at("origin_xz_m")[1].get<double>();
+  CHECK(x0 == Approx(-1.9).margin(0.051));
   auto pixel = [&](double x, double z) {
-    const int px = static_cast<int>((x + 2.1) / 0.1), pz = static_cast<int>((z + 1.6) / 0.1);
+    const int px = static_cast<int>((x - x0) / 0.1), pz = static_cast<int>((z - z0) / 0.1);
     return std::array<int, 3>{map.at(px, pz, 0), map.at(px, pz, 1), map.at(px, pz, 2)};
   };
   const auto big = pixel(0.0, 0.0), small = pixel(4.0, 0.0), wall = pixel(2.05, 0.0);
+  CHECK(big == std::array<int, 3>{60, 200, 80});  // island 0 is green
   CHECK(big != small);
-  CHECK(big != std::array<int, 3>{0, 0, 0});
   CHECK(small != std::array<int, 3>{0, 0, 0});
   CHECK(wall == std::array<int, 3>{0, 0, 0});
 
   CHECK(run_stegnav("navgrid --scene " + shell_quote(scene)).exit_code == 1);  // no --out
   CHECK(run_stegnav("navgrid --help").stdout_text.find("usage: stegnav navgrid") == 0);
+}
+
+TEST_CASE("navgrid cli: the largest storey by default, every storey with --all-floors", "[cli]") {
+  const TempDir dir;
+  // the stairs' two storeys: 48 m2 of ground floor, 12 m2 upstairs
+  const std::string scene = write_scene(dir, "storeys", sim::nav_test::two_storeys());
+  const std::string png = dir.path("storeys.png");
+  const CommandResult one = run_stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png));
+  INFO(one.stderr_text);
+  REQUIRE(one.exit_code == 0);
+  const nlohmann::json summary = nlohmann::json::parse(one.stdout_text);
+  REQUIRE(summary.at("floors").size() == 2);
+  CHECK(summary.at("floors")[0].at("y_m").get<double>() == Approx(0.0).margin(0.21));
+  CHECK(summary.at("floors")[1].at("y_m").get<double>() == Approx(2.7).margin(0.21));
+  CHECK(summary.at("floors")[0].at("area_m2").get<double>() > summary.at("floors")[1].at("area_m2").get<double>());
+  CHECK(summary.at("images")[0].at("y_m") == summary.at("floors")[0].at("y_m"));  // the larger one
+  // --y picks the upper storey: fewer squares drawn
+  const CommandResult upper =
+      run_stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png) + " --y 2.7");
+  REQUIRE(upper.exit_code == 0);
+  const nlohmann::json upstairs = nlohmann::json::parse(upper.stdout_text);
+  CHECK(upstairs.at("images")[0].at("squares").get<int>() < summary.at("images")[0].at("squares").get<int>());
+  // every storey, one PNG each
+  const CommandResult all = run_stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png) +
+                                        " --all-floors");
+  REQUIRE(all.exit_code == 0);
+  const nlohmann::json both = nlohmann::json::parse(all.stdout_text);
+  REQUIRE(both.at("images").size() == 2);
+  CHECK(both.at("images")[1].at("out") == dir.path("storeys_floor1.png"));
+  CHECK(read_rgb_image(dir.path("storeys_floor0.png")).width() == read_rgb_image(png).width());
+  CHECK(run_stegnav("navgrid --scene " + shell_quote(scene) + " --out " + shell_quote(png) + " --y 1 --all-floors")
+            .stderr_text.find("--y and --all-floors") != std::string::npos);
 }
 
 }  // namespace stegnav::test

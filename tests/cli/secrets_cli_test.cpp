@@ -64,6 +64,7 @@ TEST_CASE("secrets cli: the API key reaches the server and no file the run write
   options.mix.server_error = 0.03;
   options.mix.garbage = 0.03;
   options.mix.malformed = 0.01;
+  options.every_kind_period = 10;  // each kind at least once, whatever requests the run makes
   options.max_consecutive_faults = 2;
   options.expected_api_key = kKey;
   options.echo_key_in_errors = true;

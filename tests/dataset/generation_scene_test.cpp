@@ -62,17 +62,19 @@ std::string write_closed_room(const TempDir& dir) {
 TEST_CASE("generation scene: the island is the one the goals are reachable from, not the roof", "[dataset]") {
   const TempDir dir;
   const GenerationScene scene(write_closed_room(dir), "test/00000-room/room.glb", SceneGoalConfig{});
-  const sim::NavGrid& grid = scene.grid();
-  REQUIRE(grid.island_count() >= 2);
+  const sim::NavMesh& navmesh = *scene.navmesh();
+  REQUIRE(navmesh.islands().size() >= 2);
   CHECK(scene.island() != 0);  // island 0 is the roof
-  CHECK(grid.island_size(0) > grid.island_size(scene.island()));
+  CHECK(navmesh.islands()[0].area_m2 > navmesh.islands()[static_cast<size_t>(scene.island())].area_m2);
+  CHECK(navmesh.islands()[0].bounds_m.min_m.y() > 2.0f);
   REQUIRE(scene.goals().size() == 1);
   const SceneGoal& chair = scene.goals().front();
   CHECK(chair.id.str() == "chair_4");
-  // every kept view point is on the floor, within 1 m of the box, seen well
+  // every kept view point is on the floor (the navmesh lies within a cell
+  // height, 0.05 m, above it), within 1 m of the box, seen well
   REQUIRE(chair.view_points.size() >= 20);
   for (const ViewPoint& view : chair.view_points) {
-    CHECK(std::abs(view.agent_state.position_m.y()) < 0.05f);
+    CHECK(std::abs(view.agent_state.position_m.y()) < 0.1f);
     CHECK(view.iou >= 0.1);
   }
   // nothing stands between the chair and any view point in this room
@@ -83,7 +85,7 @@ TEST_CASE("generation scene: the island is the one the goals are reachable from,
   config.episodes = 3;
   const GoatFile file = generate_goat_file(scene, config, 1, {dir.path("out"), "room/images"});
   for (const GoatEpisode& episode : file.episodes) {
-    CHECK(std::abs(episode.start.position_m.y()) < 0.05f);
+    CHECK(std::abs(episode.start.position_m.y()) < 0.1f);
     for (const Subtask& task : episode.tasks) CHECK(task.object_category == "chair");
   }
   const GoalInstance& instance = file.goals.at("room.glb_chair").front();

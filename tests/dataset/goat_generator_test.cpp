@@ -68,9 +68,9 @@ TEST_CASE("goat generator: episodes of 5 to 10 subtasks with repeated targets", 
     }
     CHECK(categories.size() < episode.tasks.size());  // some target comes back
     // the start stands on the scene's island
-    const sim::NavNodeId start = f.scene->grid().node_at(episode.start.position_m);
-    REQUIRE(start != sim::kNoNavNode);
-    CHECK(f.scene->grid().island_of(start) == f.scene->island());
+    sim::NavMeshQuery query(f.scene->navmesh());
+    CHECK(query.is_navigable(episode.start.position_m));
+    CHECK(query.island_of(episode.start.position_m) == f.scene->island());
   }
   // every modality is used, none dominates (the real split: 37 / 32 / 31 %)
   for (Modality m : kModalities) {
@@ -83,7 +83,7 @@ TEST_CASE("goat generator: view points near the object, with their IoU", "[datas
   const GoatFixture& f = goat_fixture();
   for (const auto& [key, instances] : f.file.goals) {
     for (const GoalInstance& instance : instances) {
-      const sim::NavGrid& grid = f.scene->grid();
+      sim::NavMeshQuery query(f.scene->navmesh());
       REQUIRE_FALSE(instance.view_points.empty());
       const SceneGoal* goal = f.scene->goal_of_object(*semantic_id_of(instance.object_id));
       REQUIRE(goal != nullptr);
@@ -95,8 +95,9 @@ TEST_CASE("goat generator: view points near the object, with their IoU", "[datas
         const float dx = std::max({0.0f, box.min_m.x() - p.x(), p.x() - box.max_m.x()});
         const float dz = std::max({0.0f, box.min_m.z() - p.z(), p.z() - box.max_m.z()});
         CHECK(std::hypot(dx, dz) <= 1.0f + 1e-4f);
-        CHECK(grid.island_of(grid.node_at(p)) == f.scene->island());
-        // on the 0.25 m grid centred on the object
+        CHECK(query.is_navigable(p));
+        CHECK(query.island_of(p) == f.scene->island());
+        // on the 0.25 m lattice centred on the object
         const float gx = (p.x() - box.center_m().x()) / 0.25f;
         CHECK(std::abs(gx - std::round(gx)) < 1e-3f);
       }
@@ -144,8 +145,9 @@ TEST_CASE("goat generator: the file round-trips and the same seed gives the same
 TEST_CASE("goat generator: the geodesic oracle succeeds with SPL near 1", "[dataset]") {
   const GoatFixture& f = goat_fixture();
   std::vector<SubtaskRecord> records;
+  sim::NavMeshQuery navmesh(f.scene->navmesh());
   for (const GoatEpisode& episode : f.file.episodes) {
-    for (const SubtaskRecord& r : run_oracle(f.file, episode, f.scene->grid(), OracleConfig{})) records.push_back(r);
+    for (const SubtaskRecord& r : run_oracle(f.file, episode, &navmesh, OracleConfig{})) records.push_back(r);
   }
   for (const char* name : {"paper", "goat-official"}) {
     const MetricsSummary summary = summarise(records, success_protocol(name));

@@ -7,7 +7,7 @@
 #include "stegnav/dataset/objectnav_generator.hpp"
 #include "stegnav/dataset/oracle.hpp"
 #include "stegnav/dataset/text_file.hpp"
-#include "stegnav/sim/geodesic.hpp"
+#include "stegnav/sim/navmesh.hpp"
 
 namespace stegnav::test {
 
@@ -64,7 +64,7 @@ TEST_CASE("objectnav: generated episodes are balanced, their geodesic recorded, 
                        [&name](const char* c) { return name == c; }) != kObjectNavCategories.end());
   }
   CHECK(high - low <= 1);
-  sim::GeodesicPlanner planner(scene.grid());
+  sim::NavMeshQuery planner(scene.navmesh());
   std::vector<SubtaskRecord> records;
   for (const ObjectNavEpisode& episode : file.episodes) {
     std::vector<Vec3f> points;
@@ -74,7 +74,7 @@ TEST_CASE("objectnav: generated episodes are balanced, their geodesic recorded, 
     CHECK(planner.distance_to_nearest(episode.start.position_m, points).value() ==
           Approx(episode.geodesic_distance_m).margin(1e-3));
     CHECK(episode.geodesic_distance_m >= 1.0);
-    for (const SubtaskRecord& r : run_oracle(file, episode, scene.grid(), OracleConfig{})) records.push_back(r);
+    for (const SubtaskRecord& r : run_oracle(file, episode, &planner, OracleConfig{})) records.push_back(r);
   }
   const MetricsSummary summary = summarise(records, success_protocol("goat-official"));
   std::string failed;

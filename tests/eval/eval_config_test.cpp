@@ -75,9 +75,7 @@ TEST_CASE("eval config: configs/goat_bench.json holds GOAT-Bench's own task sett
   CHECK(c.simulator.body.forward_step_m == 0.25);
   CHECK(c.simulator.body.turn_deg == 30.0);
   CHECK(c.simulator.body.tilt_deg == 30.0);
-  CHECK(c.nav.agent_radius_m == 0.17);
-  CHECK(c.nav.agent_height_m == 1.41);
-  CHECK(c.nav.max_climb_m == 0.1);
+  CHECK_FALSE(c.simulator.body.allow_sliding);  // allow_sliding: False
   // the navmesh GOAT-Bench rebakes (goat_bench/task/simulator.py, config/experiments/*.yaml)
   CHECK(c.navmesh.agent_radius_m == 0.17);
   CHECK(c.navmesh.agent_height_m == 1.41);
@@ -105,7 +103,7 @@ TEST_CASE("eval config: what the manifest writes reads back to the same config, 
   }
   // every section is there, nested as a profile spells it
   const nlohmann::json j = to_json(EvalConfig{});
-  for (const char* section : {"camera", "body", "render", "nav", "navmesh", "embodiment", "detector", "agent_config", "vlm"}) {
+  for (const char* section : {"camera", "body", "render", "navmesh", "embodiment", "detector", "agent_config", "vlm"}) {
     CHECK(j.at(section).is_object());
   }
   CHECK(j.at("agent_config").at("planner").at("start_search_radius_m") == 0.5);
@@ -128,7 +126,8 @@ TEST_CASE("eval config: --resume refuses a change in any section, naming the fie
       {"camera.pitch_deg", [](EvalConfig* c) { c->camera_pitch_deg = -20; }},
       {"body.turn_deg", [](EvalConfig* c) { c->simulator.body.turn_deg = 15; }},
       {"render.renderer", [](EvalConfig* c) { c->simulator.renderer = sim::RendererKind::osmesa; }},
-      {"nav.agent_radius_m", [](EvalConfig* c) { c->nav.agent_radius_m = 0.2; }},
+      {"navmesh.agent_radius_m", [](EvalConfig* c) { c->navmesh.agent_radius_m = 0.2; }},
+      {"body.allow_sliding", [](EvalConfig* c) { c->simulator.body.allow_sliding = true; }},
       {"embodiment.max_actions", [](EvalConfig* c) { c->embodiment.max_actions = 400; }},
       {"detector.false_positives_per_view", [](EvalConfig* c) { c->detector.false_positives_per_view = 0.2; }},
       {"detector.confusions.chair.stool", [](EvalConfig* c) { c->detector.confusions["chair"]["stool"] = 0.2; }},

@@ -94,7 +94,7 @@ const Split& split() {
   REQUIRE(tasks.size() == 3);
   s->episode.tasks = tasks;
   s->scene = load_scene_resources(dataset::resolve_scene_mesh(root + "/scenes", s->episode.scene_id),
-                                  sim::NavGridConfig{0.05, 0.17}, EvalConfig{}.navmesh, sim::NavMeshSource::bake,
+                                  EvalConfig{}.navmesh, sim::NavMeshSource::bake,
                                   {"wall", "floor", "ceiling"});
   return *s;
 }

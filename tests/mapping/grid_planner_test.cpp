@@ -9,7 +9,7 @@
 
 #include "sim/nav_test_scenes.hpp"
 #include "stegnav/mapping/occupancy_map.hpp"
-#include "stegnav/sim/geodesic.hpp"
+#include "stegnav/sim/navmesh_raster.hpp"
 #include "stegnav/sim/renderer.hpp"
 
 #include "mapping/grid_fixtures.hpp"
@@ -174,7 +174,8 @@ namespace stegnav::mapping {
 TEST_CASE("grid planner: path costs on a fully explored L corridor match the simulator's geodesic", "[mapping]") {
   const test::LCorridorSpec spec{1.6f, 8.0f, 6.0f, 2.5f, 0.1f};
   const sim::RayCasterPtr caster = sim::nav_test::load_via_glb(test::make_l_corridor(spec), "l_corridor");
-  const sim::NavGrid nav = sim::NavGrid::build(*caster, sim::NavGridConfig{});
+  // the simulator's navmesh for GOAT-Bench's body (radius 0.17 m: Recast erodes 4 whole 5 cm cells)
+  const auto navmesh = sim::nav_test::navmesh_of(*caster, sim::goat_navmesh_settings());
   sim::RenderConfig render;
   render.threads = 1;
   const auto renderer = sim::make_renderer(sim::RendererKind::embree, caster, render);
@@ -204,19 +205,19 @@ TEST_CASE("grid planner: path costs on a fully explored L corridor match the sim
   // fully explored: the map's island covers the simulator's navigable cells
   const Vec3f start = test::l_corridor_start_m(spec, 0.5f);
   const GridPlanner from_start(grid, Vec2f(start.x(), start.z()));
-  size_t nodes = 0, on_island = 0;
-  for (sim::NavNodeId n = 0; n < static_cast<sim::NavNodeId>(nav.node_count()); ++n) {
-    const Vec3f p = nav.position_of(n);
-    ++nodes;
-    on_island += from_start.reachable(grid.cell_of(p));
-  }
-  const double coverage = static_cast<double>(on_island) / nodes;
+  size_t samples = 0, on_island = 0;
+  const sim::NavMeshRaster raster(*navmesh, sim::NavLattice::covering(navmesh->bounds_m(), 0.05));
+  raster.for_each([&](int i, int j, const sim::NavSample& sample) {
+    ++samples;
+    on_island += from_start.reachable(grid.cell_of(raster.position_m(i, j, sample)));
+  });
+  const double coverage = static_cast<double>(on_island) / samples;
   INFO("share of the simulator's navigable cells on the map's island: " << coverage);
-  CHECK(coverage > 0.85);  // measured 0.886: the coarser inflation gives up the cells nearest the walls
+  CHECK(coverage > 0.85);  // measured 0.929: the coarser inflation gives up the points nearest the walls
   CHECK(grid.count(Cell::occupied) > 100);
 
   // path costs between pairs, against the simulator's geodesic
-  sim::GeodesicPlanner geodesic(nav);
+  sim::NavMeshQuery geodesic(navmesh);
   const Vec3f goal = test::l_corridor_goal_m(spec, 0.5f);
   const Vec3f corner(spec.arm_x_m - 0.5f * w, 0.0f, 0.5f * w), middle(3.0f, 0.0f, 0.5f * w);
   const std::pair<Vec3f, Vec3f> pairs[] = {{start, goal}, {middle, goal}, {start, corner}, {goal, middle},
@@ -234,7 +235,7 @@ TEST_CASE("grid planner: path costs on a fully explored L corridor match the sim
     UNSCOPED_INFO("(" << from.x() << ", " << from.z() << ") -> (" << to.x() << ", " << to.z() << "): map "
                       << *cost << " m, simulator " << *truth << " m, error " << 100.0 * error << "%");
   }
-  // measured: 0.7% to 3.3% longer (whole-cell clearance at 0.1 m), never shorter than 0.5%
+  // measured: 0.7% to 2.8% longer (whole-cell clearance at 0.1 m), never shorter than 0.5%
   INFO("worst relative error " << 100.0 * worst << "%");
   CHECK(worst < 0.05);
 }

@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stegnav/scene/house_generator.hpp"
-#include "stegnav/sim/nav_grid.hpp"
+#include "sim/nav_test_scenes.hpp"
 #include "stegnav/sim/renderer.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 
@@ -358,18 +358,11 @@ TEST_CASE("occupancy map: the fast path gives plain OctoMap's statistics, grids 
   const scene::GeneratedHouse house = scene::generate_house(11, generator, scene::make_generator_catalog(generator));
   const auto caster = std::make_shared<const sim::RayCaster>(
       sim::make_scene_asset(house.name, house.house.mesh, house.house.triangle_instance, house.house.semantics));
-  const sim::NavGrid nav = sim::NavGrid::build(*caster, sim::NavGridConfig{});
+  const auto navmesh = sim::nav_test::navmesh_of(*caster, sim::goat_navmesh_settings());
   sim::RenderConfig render_config;
   render_config.threads = 1;
   const auto renderer = sim::make_renderer(sim::RendererKind::embree_raw_depth, caster, render_config);
-  std::vector<Vec3f> poses;  // island points at least 1.5 m apart
-  for (sim::NavNodeId n = 0; n < static_cast<sim::NavNodeId>(nav.node_count()) && poses.size() < 10; ++n) {
-    if (nav.island_of(n) != 0) continue;
-    const Vec3f p = nav.position_of(n);
-    if (std::all_of(poses.begin(), poses.end(), [&](const Vec3f& q) { return (p - q).norm() >= 1.5f; })) {
-      poses.push_back(p);
-    }
-  }
+  const std::vector<Vec3f> poses = sim::nav_test::spread_points(*navmesh, 1.5f, 10);  // island points 1.5 m apart
   REQUIRE(poses.size() == 10);
 
   // the paper's look-around (HFOV 120, pitch -30) and a level HFOV 90 one in

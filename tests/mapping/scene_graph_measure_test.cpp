@@ -4,7 +4,9 @@
 // buffer, which the agent never sees. Figures go to docs/mapping.md.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -15,25 +17,12 @@
 #include "stegnav/mapping/rooms.hpp"
 #include "stegnav/mapping/scene_graph.hpp"
 #include "stegnav/scene/house_generator.hpp"
-#include "stegnav/sim/nav_grid.hpp"
+#include "sim/nav_test_scenes.hpp"
 
 namespace stegnav::mapping {
 namespace {
 
 const std::string kMeasurePriors = std::string(STEGNAV_SOURCE_DIR) + "/configs/priors/room_categories.json";
-
-// navigable points of the largest island at least spacing_m apart (greedy, in node order)
-std::vector<Vec3f> spread_poses(const sim::NavGrid& grid, float spacing_m) {
-  std::vector<Vec3f> out;
-  for (sim::NavNodeId node = 0; node < static_cast<sim::NavNodeId>(grid.node_count()); ++node) {
-    if (grid.island_of(node) != 0) continue;
-    const Vec3f p = grid.position_of(node);
-    bool far = true;
-    for (const Vec3f& q : out) far = far && (p - q).norm() >= spacing_m;
-    if (far) out.push_back(p);
-  }
-  return out;
-}
 
 struct Counts {
   int nodes = 0, true_positives = 0, duplicates = 0, confirmed = 0, confirmed_true = 0;
@@ -108,15 +97,16 @@ struct RoomCounts {
 // body of radius 0 (doors at full width), on a 0.1 m grid
 void measure_rooms(const sim::RayCaster& caster, const scene::SceneInfo& info, const SceneGraph& graph,
                    const RoomPriors& priors, RoomCounts* counts) {
-  sim::NavGridConfig nav;
-  nav.cell_size_m = 0.1;
-  nav.agent_radius_m = 0.0;
-  const sim::NavGrid floor = sim::NavGrid::build(caster, nav);
-  OccupancyGrid2D grid(floor.columns_x(), floor.columns_z(), 0.1f, floor.origin_xz_m().x(), floor.origin_xz_m().y());
+  sim::NavMeshSettings settings = sim::goat_navmesh_settings();
+  settings.agent_radius_m = 0.0;
+  const auto navmesh = sim::nav_test::navmesh_of(caster, settings);
+  const sim::NavMeshRaster floor(*navmesh, sim::NavLattice::covering(navmesh->bounds_m(), 0.1));
+  const sim::NavLattice& lattice = floor.lattice();
+  OccupancyGrid2D grid(lattice.size_x, lattice.size_z, 0.1f, lattice.origin_xz_m.x(), lattice.origin_xz_m.y());
   for (int r = 0; r < grid.rows(); ++r) {
     for (int c = 0; c < grid.cols(); ++c) {
-      const Vec2f xz = grid.center_xz({c, r});
-      const bool free = floor.is_navigable(Vec3f(xz.x(), 0.0f, xz.y()));
+      const auto [first, last] = floor.samples(c, r);
+      const bool free = std::any_of(first, last, [](const sim::NavSample& s) { return std::abs(s.y_m) < 0.5f; });
       grid.set({c, r}, free ? Cell::free : Cell::occupied);
     }
   }
@@ -169,10 +159,10 @@ TEST_CASE("scene graph node precision and recall on generated houses", "[.][mapp
     const sim::SceneAssetPtr asset = sim::make_scene_asset(house.name, house.house.mesh, house.house.triangle_instance,
                                                            house.house.semantics);
     test::ViewRenderer renderer(asset, perception::SimulatedDetectorConfig{});
-    const sim::NavGrid grid = sim::NavGrid::build(renderer.caster(), sim::NavGridConfig{});
+    const auto navmesh = sim::nav_test::navmesh_of(renderer.caster(), sim::goat_navmesh_settings());
     SceneGraph graph;
     std::set<std::uint32_t> visible;
-    const std::vector<Vec3f> poses = spread_poses(grid, 1.5f);
+    const std::vector<Vec3f> poses = sim::nav_test::spread_points(*navmesh, 1.5f);
     // the paper's look-around: 7 headings 40 degrees apart, camera 1.5 m up, pitched -30, HFOV 120
     for (size_t step = 0; step < poses.size(); ++step) {
       for (int k = 0; k < 7; ++k) {

@@ -12,7 +12,7 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/scene/hm3d_writer.hpp"
-#include "stegnav/sim/geodesic.hpp"
+#include "stegnav/sim/navmesh_raster.hpp"
 #include "stegnav/sim/renderer.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 #include "support/run_command.hpp"
@@ -28,17 +28,19 @@ scene::GeneratorConfig rooms(int count) {
   return config;
 }
 
-// The largest-island floor node nearest the room's centre.
-sim::NavNodeId room_node(const sim::NavGrid& grid, const scene::Room& room) {
+// The point of the navmesh's largest island (on a 5 cm lattice) nearest the
+// room's centre; nullopt when the room has none.
+std::optional<Vec3f> room_point(const sim::NavMesh& navmesh, const scene::Room& room) {
   const Vec2f c = room.rect.center();
-  sim::NavNodeId best = sim::kNoNavNode;
+  std::optional<Vec3f> best;
   float best_d = std::numeric_limits<float>::infinity();
-  for (sim::NavNodeId n = 0; n < static_cast<sim::NavNodeId>(grid.node_count()); ++n) {
-    const Vec3f p = grid.position_of(n);
-    if (grid.island_of(n) != 0 || !room.rect.contains(Vec2f(p.x(), p.z()), 0.05f)) continue;
+  const sim::NavMeshRaster raster(navmesh, sim::NavLattice::covering(navmesh.bounds_m(), 0.05));
+  raster.for_each([&](int i, int j, const sim::NavSample& sample) {
+    const Vec3f p = raster.position_m(i, j, sample);
+    if (sample.island != 0 || !room.rect.contains(Vec2f(p.x(), p.z()), 0.05f)) return;
     const float d = (Vec2f(p.x(), p.z()) - c).norm();
-    if (d < best_d) best_d = d, best = n;
-  }
+    if (d < best_d) best_d = d, best = p;
+  });
   return best;
 }
 
@@ -98,15 +100,15 @@ TEST_CASE("house generator: no valid layout within max_attempts is an error nami
 TEST_CASE("house generator: every object is reachable from every room", "[house]") {
   for (std::uint64_t seed : {5, 6}) {
     const scene::GeneratedHouse h = scene::generate_house(seed, rooms(6), primitive_catalog());
-    const sim::NavGrid& grid = *h.validation.grid;
-    sim::GeodesicPlanner planner(grid);
+    REQUIRE(h.validation.navmesh != nullptr);
+    sim::NavMeshQuery planner(h.validation.navmesh);
     for (const scene::Room& room : h.layout.plan.rooms) {
-      const sim::NavNodeId start = room_node(grid, room);
+      const std::optional<Vec3f> start = room_point(*h.validation.navmesh, room);
       INFO("seed " << seed << ", room " << room.region_id);
-      REQUIRE(start != sim::kNoNavNode);
+      REQUIRE(start.has_value());
       for (size_t i = 0; i < h.layout.objects.size(); ++i) {
         INFO("object " << i << " (" << h.layout.objects[i].item->category << ")");
-        const auto d = planner.distance_to_nearest(grid.position_of(start), h.validation.view_points_m[i]);
+        const auto d = planner.distance_to_nearest(*start, h.validation.view_points_m[i]);
         REQUIRE(d.has_value());
         CHECK(std::isfinite(*d));
       }
@@ -123,12 +125,14 @@ TEST_CASE("house generator: a primitive scene loads and renders with consistent 
   const sim::SemanticAnnotations txt = sim::read_semantic_txt(paths.semantic_txt);
   auto caster = std::make_shared<const sim::RayCaster>(scene);
   auto renderer = sim::make_renderer(sim::RendererKind::embree, caster);
-  const sim::NavGrid& grid = *h.validation.grid;
+  REQUIRE(h.validation.navmesh != nullptr);
 
   std::set<std::uint32_t> seen_objects;
   size_t pixels = 0, unknown = 0;
   for (const scene::Room& room : h.layout.plan.rooms) {
-    const Vec3f feet = grid.position_of(room_node(grid, room));
+    const std::optional<Vec3f> point = room_point(*h.validation.navmesh, room);
+    REQUIRE(point.has_value());
+    const Vec3f feet = *point;
     for (double yaw : {0.0, 90.0, 180.0, 270.0}) {
       Camera camera;
       camera.intrinsics.width_px = camera.intrinsics.height_px = 96;

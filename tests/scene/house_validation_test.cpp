@@ -38,17 +38,17 @@ TEST_CASE("house validation: the hand-made house passes, with view points near e
   const scene::HouseValidation v = check(layout, catalog);
   INFO(all_problems(v));
   CHECK(v.ok());
-  REQUIRE(v.grid != nullptr);
-  CHECK(v.largest_island_nodes > 1000);
+  REQUIRE(v.navmesh != nullptr);
+  CHECK(v.largest_island_m2 > 2.5);
+  sim::NavMeshQuery query(v.navmesh);
   REQUIRE(v.view_points_m.size() == layout.objects.size());
   for (size_t i = 0; i < layout.objects.size(); ++i) {
     INFO("object " << i);
     REQUIRE_FALSE(v.view_points_m[i].empty());
     const scene::Rect2 f = layout.objects[i].footprint();
     for (const Vec3f& p : v.view_points_m[i]) {
-      const sim::NavNodeId node = v.grid->node_at(p);
-      REQUIRE(node != sim::kNoNavNode);
-      CHECK(v.grid->island_of(node) == 0);
+      CHECK(query.is_navigable(p));
+      CHECK(query.island_of(p) == 0);
       const float dx = std::max({0.0f, f.x0 - p.x(), p.x() - f.x1}), dz = std::max({0.0f, f.z0 - p.z(), p.z() - f.z1});
       CHECK(std::hypot(dx, dz) <= 1.0f + 1e-4f);
     }
@@ -115,9 +115,9 @@ TEST_CASE("house validation: a bad config names the field", "[house]") {
   config.view_distance_m = 0.0;
   CHECK_THROWS_WITH(config.validate(), "validation: view_distance_m = 0: must be in (0, 10]");
   config = {};
-  config.nav.agent_radius_m = -1.0;
-  CHECK_THROWS_AS(config.validate(), Error);
-  CHECK(scene::HouseValidationConfig{}.nav.agent_radius_m == Approx(0.17));
+  config.navmesh.agent_radius_m = -1.0;
+  CHECK_THROWS_WITH(config.validate(), "navmesh.agent_radius_m = -1: must be in [0, 5]");
+  CHECK(scene::HouseValidationConfig{}.navmesh == sim::goat_navmesh_settings());
 }
 
 }  // namespace stegnav::test

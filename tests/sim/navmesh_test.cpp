@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "nav_test_scenes.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/sim/navmesh.hpp"
 #include "support/eval_runs.hpp"
@@ -20,29 +21,10 @@ namespace {
 
 using Catch::Matchers::Contains;
 
-// Two storeys 2.7 m apart joined by 18 stairs (0.15 m rise, 0.3 m tread):
-// the ground floor x in [0, 12], z in [0, 4]; the upper floor, a 0.2 m slab,
-// over x in [0, 3] (its top at y = 2.7, 2.5 m of headroom under it); the
-// stairs in z in [0, 1.2] climb from x = 8.4 (bottom) to x = 3 (top), each a
-// solid block down to the floor. A 1 m cube stands on the ground floor at
-// x in [10, 11], z in [2.5, 3.5].
-constexpr float kStoreyHeight_m = 2.7f;
-constexpr float kStairTop_x_m = 3.0f;
-constexpr float kStairBottom_x_m = 3.0f + 18 * 0.3f;  // 8.4
-constexpr float kStairWidth_m = 1.2f;
-
-TriangleMesh two_storeys() {
-  TriangleMesh mesh;
-  const std::uint32_t m = test::add_material(&mesh, "concrete", Vec3f(0.6f, 0.6f, 0.6f));
-  test::add_box(&mesh, Vec3f(0, -0.1f, 0), Vec3f(12, 0, 4), m);
-  test::add_box(&mesh, Vec3f(0, kStoreyHeight_m - 0.2f, 0), Vec3f(kStairTop_x_m, kStoreyHeight_m, 4), m);
-  for (int i = 0; i < 18; ++i) {
-    const float x1 = kStairBottom_x_m - 0.3f * static_cast<float>(i);
-    test::add_box(&mesh, Vec3f(x1 - 0.3f, 0, 0), Vec3f(x1, 0.15f * static_cast<float>(i + 1), kStairWidth_m), m);
-  }
-  test::add_box(&mesh, Vec3f(10, 0, 2.5f), Vec3f(11, 1, 3.5f), m);
-  return mesh;
-}
+using nav_test::kStairBottom_x_m;
+using nav_test::kStairTop_x_m;
+using nav_test::kStoreyHeight_m;
+using nav_test::two_storeys;
 
 std::shared_ptr<const NavMesh> bake(const TriangleMesh& mesh, NavMeshSettings settings = {}) {
   return NavMesh::bake(mesh, settings, "test scene");

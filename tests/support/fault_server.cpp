@@ -118,6 +118,7 @@ struct FaultServer::Impl {
   FaultCounts counts;
   std::atomic<int> arrivals{0};
   bool forced_malformed = false;
+  std::set<Fault> sent;  // the kinds sent so far (every_kind_period)
   // per body hash: how often seen, and the faults in a row it has had
   std::map<std::uint64_t, std::pair<int, int>> seen;
   LoopbackListener listener;  // last: serves with the members above
@@ -171,6 +172,15 @@ struct FaultServer::Impl {
           {m.server_error, Fault::server_error}, {m.rate_limited, Fault::rate_limited}, {m.slow, Fault::slow},
           {m.garbage, Fault::garbage},           {m.dropped, Fault::dropped},           {m.garbled, Fault::garbled},
           {m.malformed, Fault::malformed}};
+      const bool scheduled = options.every_kind_period > 0 && in_a_row == 0 && index > 0 &&
+                             index % options.every_kind_period == 0;
+      for (const auto& [share, kind] : table) {
+        if (scheduled && share > 0.0 && sent.count(kind) == 0) {
+          fault = kind;
+          u = 2.0;  // no draw
+          break;
+        }
+      }
       for (const auto& [share, kind] : table) {
         if (u < share) {
           fault = kind;
@@ -183,6 +193,7 @@ struct FaultServer::Impl {
       if (fault == Fault::none && reask && unit(draw ^ 0x5EA5C0DEull) < options.reask_garbled) fault = Fault::garbled;
     }
     in_a_row = fault == Fault::none ? 0 : in_a_row + 1;
+    sent.insert(fault);
     switch (fault) {
       case Fault::server_error: ++counts.server_error; break;
       case Fault::rate_limited: ++counts.rate_limited; break;

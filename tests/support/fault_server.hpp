@@ -55,6 +55,10 @@ struct FaultServerOptions {
   int unauthorized_at = -1;         // this request (0-based, arrival order) gets 401 invalid_api_key
   int malformed_from = -1;          // the first request from this one on that is a body's first
                                     // attempt gets the malformed fault (once), whatever the draw
+  int every_kind_period = 0;        // when > 0, every period-th request (arrival order) that is a
+                                    // body's first attempt gets a kind of the mix not sent yet,
+                                    // whatever the draw: every kind with a share shows in a run of
+                                    // period x kinds requests, whichever requests the agent makes
   std::string priors_dir;           // configs/priors of the source tree (reasoner.json, room_categories.json)
   std::uint64_t reasoner_seed = 1;  // the offline reasoner's seed
 };

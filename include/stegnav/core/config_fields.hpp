@@ -2,7 +2,7 @@
 // One field list per config struct, used to read, write and compare it
 // (Drake's Serialize(Archive*) idea). A config struct lists its fields once:
 //
-//   struct NavGridConfig {
+//   struct NavMeshSettings {
 //     double cell_size_m = 0.05;
 //     template <typename Archive>
 //     void serialize(Archive* a) {

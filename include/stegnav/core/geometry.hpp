@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <vector>
 
 namespace stegnav {
 
@@ -36,6 +37,9 @@ std::array<double, 4> quat_to_xyzw(const Quatf& q);
 
 // Unit heading on the floor plane for a yaw: yaw 0 -> (0, 0, -1).
 Vec3f heading_from_yaw_deg(double yaw_deg);
+
+// Length (in metres) of a polyline: the sum of its 3D segment lengths.
+double polyline_length_m(const std::vector<Vec3f>& points_m);
 
 // Axis-aligned box in world metres.
 struct Box3f {

@@ -1,13 +1,14 @@
 #pragma once
 // Shortest action sequences for the agent body: A* over the body's own
 // discrete moves (move_forward, turn_left, turn_right), so that a plan is
-// exactly what AgentBody will do, collisions included. A state is the body
-// after some actions, keyed by its nav node and heading (one state a key);
-// forward steps cost their length, turns turn_cost_m. The heuristic is a
-// multi-source grid distance from the goal nodes, scaled by 1 / 1.083 (the
-// octile grid distance over-estimates a straight walk by at most 8.3%).
-// A goal node is one whose cell centre lies within goal_radius_m
-// (horizontally, at a floor within 0.5 m) of a goal point.
+// exactly what AgentBody will do on the navmesh, stairs and walls included.
+// A state is the body after some actions, keyed by its position (5 cm in x
+// and z, 0.25 m in height) and heading, one state a key; forward steps cost
+// the metres walked, turns turn_cost_m; a forward step that collides is not
+// taken. The heuristic is the navmesh geodesic to the nearest goal point
+// (the shortest walk there, so never more than the walk the body needs),
+// less goal_radius_m; the plan ends where that geodesic is within
+// goal_radius_m. Geodesics are cached by position key.
 #include <optional>
 #include <vector>
 
@@ -17,25 +18,15 @@
 namespace stegnav::dataset {
 
 struct ActionPlanConfig {
-  double goal_radius_m = 0.2;    // how close to a goal point the plan ends (in metres)
-  double turn_cost_m = 0.01;     // a turn's cost, as metres walked (only breaks ties)
-  size_t max_expansions = 300000;  // states expanded before giving up
+  double goal_radius_m = 0.2;      // how close (geodesic) to a goal point the plan ends (in metres)
+  double turn_cost_m = 0.01;       // a turn's cost, as metres walked (only breaks ties)
+  size_t max_expansions = 100000;  // states expanded before giving up
 };
 
-class ActionPlanner {
- public:
-  explicit ActionPlanner(const sim::NavGrid& grid) : grid_(grid) {}
-
-  // The actions (no stop at the end) that bring `body` to a goal node;
-  // empty when it stands on one; nullopt when none is found.
-  std::optional<std::vector<Action>> plan(const sim::AgentBody& body, const std::vector<Vec3f>& goals_m,
-                                          const ActionPlanConfig& config) const;
-
- private:
-  std::vector<std::uint8_t> goal_nodes(const std::vector<Vec3f>& goals_m, double radius_m) const;
-  std::vector<float> distance_to_goals(const std::vector<std::uint8_t>& goal) const;
-
-  const sim::NavGrid& grid_;
-};
+// The actions (no stop at the end) that bring `body` within goal_radius_m
+// of a goal point, stepping on the body's navmesh query; empty when it is
+// there already; nullopt when no goal is reachable or the budget runs out.
+std::optional<std::vector<Action>> plan_actions(const sim::AgentBody& body, const std::vector<Vec3f>& goals_m,
+                                                const ActionPlanConfig& config);
 
 }  // namespace stegnav::dataset

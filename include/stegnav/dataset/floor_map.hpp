@@ -1,7 +1,7 @@
 #pragma once
 // The ground truth a bird's-eye map of a scene is drawn over: where the floor
-// is navigable (cells of the simulator's navigable surface, each with its
-// floor height, so a map can show one storey) and every annotated instance's
+// is navigable (the navmesh sampled at 5 cm: every surface over a cell with
+// its height, so a map can show one storey) and every annotated instance's
 // box. Evaluation-side pictures (stegnav tables, stegnav report) read it;
 // never an agent.
 #include <cstdint>
@@ -26,13 +26,14 @@ struct FloorMap {
   std::map<std::uint32_t, Box3f> object_boxes;  // every instance's box, by semantic id
 };
 
-// Loads the mesh and its semantics and builds the navigable surface with the
-// "nav" section of a run's config (as manifest.json records it; absent or
-// unreadable: GOAT-Bench's body, radius 0.17 m). Throws stegnav::Error naming
-// the file when it cannot be read.
-FloorMap load_floor_map(const std::string& mesh_path, const nlohmann::json& nav_section);
+// Loads the mesh and its semantics and the navmesh the run walked on: the
+// .navmesh beside the mesh when baked with the "navmesh" section of the
+// run's config (as manifest.json records it; absent or unreadable:
+// GOAT-Bench's, sim::goat_navmesh_settings), else baked with it. Throws
+// stegnav::Error naming the file when it cannot be read.
+FloorMap load_floor_map(const std::string& mesh_path, const nlohmann::json& navmesh_section);
 
-// A key naming the map load_floor_map would build (mesh and nav settings), for caches.
-std::string floor_map_key(const std::string& mesh_path, const nlohmann::json& nav_section);
+// A key naming the map load_floor_map would build (mesh and navmesh settings), for caches.
+std::string floor_map_key(const std::string& mesh_path, const nlohmann::json& navmesh_section);
 
 }  // namespace stegnav::dataset

@@ -1,9 +1,13 @@
 #pragma once
-// One scene made ready for episode generation: its mesh, nav grid and
+// One scene made ready for episode generation: its mesh, navmesh and
 // scene_info.json loaded, the island the episodes use chosen, and the view
 // points of every object on it measured.
 //
-// The island: the nav grid's islands include tops of tables, beds and, in
+// The navmesh: the .navmesh beside the mesh when it was baked with the
+// settings asked, else baked (sim::navmesh_for_scene), as the evaluation
+// finds it, so that episodes and runs measure on the same surface.
+//
+// The island: the navmesh's islands include tops of tables, beds and, in
 // closed test rooms, roofs. The one chosen is the island from which most
 // objects have a view point (ties: the larger island), so every goal made
 // from this scene is reachable from every start on it.
@@ -13,16 +17,14 @@
 
 #include "stegnav/dataset/view_points.hpp"
 #include "stegnav/scene/scene_info.hpp"
-#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/ray_caster.hpp"
 
 namespace stegnav::dataset {
 
-// GOAT-Bench's agent: a cylinder of radius 0.17 m, 1.41 m tall.
-sim::NavGridConfig goat_nav_config();
-
 struct SceneGoalConfig {
-  sim::NavGridConfig nav = goat_nav_config();
+  sim::NavMeshSettings navmesh = sim::goat_navmesh_settings();  // GOAT-Bench's agent and rebake
+  sim::NavMeshSource navmesh_source = sim::NavMeshSource::automatic;
   ViewPointConfig views;
 };
 
@@ -50,18 +52,16 @@ class GenerationScene {
   const std::string& scene_id() const { return scene_id_; }
   const scene::SceneInfo& info() const { return info_; }
   const sim::RayCasterPtr& caster() const { return caster_; }
-  const sim::NavGrid& grid() const { return *grid_; }
-  const std::shared_ptr<const sim::NavGrid>& grid_ptr() const { return grid_; }
+  const std::shared_ptr<const sim::NavMesh>& navmesh() const { return navmesh_; }
   const SceneGoalConfig& config() const { return config_; }
 
-  int island() const { return island_; }
-  const std::vector<sim::NavNodeId>& island_nodes() const { return island_nodes_; }
+  int island() const { return island_; }  // the navmesh island of every start and goal
   const std::vector<SceneGoal>& goals() const { return goals_; }  // in id order
   std::vector<const SceneGoal*> goals_of(const std::string& category) const;
   std::vector<std::string> goal_categories() const;  // sorted
   const SceneGoal* goal_of_object(std::uint32_t id) const;
 
-  double load_seconds() const { return load_seconds_; }         // mesh, scene info, nav grid
+  double load_seconds() const { return load_seconds_; }         // mesh, scene info, navmesh
   double view_point_seconds() const { return view_seconds_; }   // island choice and IoU rendering
 
  private:
@@ -73,9 +73,8 @@ class GenerationScene {
   SceneGoalConfig config_;
   scene::SceneInfo info_;
   sim::RayCasterPtr caster_;
-  std::shared_ptr<const sim::NavGrid> grid_;
+  std::shared_ptr<const sim::NavMesh> navmesh_;
   int island_ = -1;
-  std::vector<sim::NavNodeId> island_nodes_;
   std::vector<SceneGoal> goals_;
   double load_seconds_ = 0.0, view_seconds_ = 0.0;
 };

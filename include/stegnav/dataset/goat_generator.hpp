@@ -10,13 +10,14 @@
 //    (an instance with a unique description, one with image goals);
 //  - a description or image subtask names the category's featured instance
 //    of the episode (one a category), as GOAT-Bench repeats the same one;
-//  - the start is a random node of the scene's island with a random yaw, at
+//  - the start is a random point of the scene's island (uniform by area,
+//    NavMeshQuery::random_point) with a random yaw, at
 //    least min_start_distance_m (geodesic) from the first goal; every goal is
 //    on that island, so reachable;
 //  - with verify_with_oracle, the geodesic oracle (oracle.hpp) must solve
 //    the episode with the agent's discrete actions under the goat-official
 //    protocol; otherwise another start, then other subtasks, are drawn (a
-//    narrow passage can be walkable on the grid yet not with 0.25 m steps
+//    narrow passage can be on the navmesh yet not passable with 0.25 m steps
 //    at the headings a start's yaw allows).
 #include <cstdint>
 #include <string>

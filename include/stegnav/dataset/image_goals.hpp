@@ -1,7 +1,7 @@
 #pragma once
 // Image goals of an instance: cameras that see it, rendered to PNG.
 //
-// A camera stands above a random node of the scene's island, distance_m
+// A camera stands above a random point of the scene's island, distance_m
 // from the object's centre, at camera_height_m above that floor, with a
 // random HFOV; it looks at the object's centre (yaw jittered so the object
 // is not always in the middle). It is kept when the object's whole box lies

@@ -30,7 +30,7 @@ struct SplitGeneratorConfig {
   EpisodeKind kind = EpisodeKind::goat;
   int episodes_per_scene = 10;  // >= 1; sets goat.episodes and objectnav.episodes
   std::uint64_t seed = 0;       // each scene's seed is derived from it and the scene's name
-  SceneGoalConfig goals;        // nav grid (GOAT's agent), view points
+  SceneGoalConfig goals;        // navmesh (GOAT's agent), view points
   GoatGeneratorConfig goat;
   ObjectNavGeneratorConfig objectnav;
 };

@@ -1,8 +1,8 @@
 #pragma once
 // View points of a goal instance, as HM3D's ObjectNav and GOAT-Bench make
-// them: points of a grid (spacing_m, aligned on the object's centre) within
-// distance_m of the object's footprint, where the agent can stand at a floor
-// level under the object; each with the IoU measured by rendering.
+// them: points of a lattice (spacing_m, aligned on the object's centre)
+// within distance_m of the object's footprint where the navmesh is, at each
+// surface of it under the object; each with the IoU measured by rendering.
 //
 // IoU here (docs/datasets.md): from a camera camera_height_m above the view
 // point, turned (yaw and pitch) towards the object's box centre, the
@@ -14,30 +14,30 @@
 #include "stegnav/core/camera.hpp"
 #include "stegnav/dataset/goat_episode.hpp"
 #include "stegnav/dataset/object_visibility.hpp"
-#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/navmesh.hpp"
 
 namespace stegnav::dataset {
 
 struct ViewPointConfig {
-  double spacing_m = 0.25;         // grid spacing (in metres)
+  double spacing_m = 0.25;         // lattice spacing (in metres)
   double distance_m = 1.0;         // largest horizontal distance to the object's footprint (in metres)
   double camera_height_m = 1.5;    // IoU camera above the floor (AgentBodyConfig::sensor_height_m)
   CameraIntrinsics camera{128, 128, 90.0};  // the IoU camera
   double min_iou = 0.1;            // least visible fraction kept, in [0, 1]
   int min_visible_px = 16;         // least object pixels (of the IoU camera) kept
-  double max_floor_below_m = 2.0;  // floor levels up to this far below the object's base count
+  double max_floor_below_m = 2.0;  // navmesh surfaces up to this far below the object's base count
 };
 
-// A grid point where the agent can stand: the point at its node's floor height.
+// A lattice point where the agent can stand: on the navmesh's surface.
 struct ViewCell {
   Vec3f position_m = Vec3f::Zero();
-  sim::NavNodeId node = sim::kNoNavNode;
+  int island = -1;  // NavMesh::islands() index
 };
 
-// Every cell of the grid around `box` with a node at a floor level under it
-// (from box.min.y - max_floor_below_m to box.min.y + 0.2 m); a column with
-// several such levels gives one cell for each.
-std::vector<ViewCell> view_cells(const sim::NavGrid& grid, const Box3f& box, const ViewPointConfig& config);
+// Every lattice point around `box` with navmesh under it at a height from
+// box.min.y - max_floor_below_m to box.min.y + 0.2 m; a point over several
+// such surfaces gives one cell for each.
+std::vector<ViewCell> view_cells(const sim::NavMesh& navmesh, const Box3f& box, const ViewPointConfig& config);
 
 // The IoU camera of a view point, and the view point with its measured IoU
 // (the agent's rotation faces the box centre, a yaw only).

@@ -15,7 +15,6 @@
 #include "stegnav/eval/sim_embodiment.hpp"
 #include "stegnav/results/subtask_result.hpp"
 #include "stegnav/perception/simulated_detector_config.hpp"
-#include "stegnav/sim/nav_grid.hpp"
 #include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/simulator.hpp"
 #include "stegnav/vlm/client.hpp"
@@ -26,8 +25,7 @@ namespace stegnav::eval {
 struct SceneResources {
   std::string mesh_path;
   sim::RayCasterPtr caster;
-  std::shared_ptr<const sim::NavGrid> grid;        // the body walks on it
-  std::shared_ptr<const sim::NavMesh> navmesh;     // the metrics measure on it
+  std::shared_ptr<const sim::NavMesh> navmesh;     // the body walks and the metrics measure on it
   std::string navmesh_file;                        // the .navmesh read; empty when baked
   std::unordered_map<perception::InstanceId, std::string> instance_category;
   std::vector<std::string> vocabulary;                // categories of the scene
@@ -35,10 +33,9 @@ struct SceneResources {
   double area_m2 = 0.0;                               // horizontal bounding-box area (the budget B)
 };
 
-// Loads the mesh + semantics, builds the navigable grid (GOAT-Bench's body)
-// and the navmesh (read beside the mesh or baked, as `navmesh_source` says).
-SceneResources load_scene_resources(const std::string& mesh_path, const sim::NavGridConfig& nav,
-                                    const sim::NavMeshSettings& navmesh, sim::NavMeshSource navmesh_source,
+// Loads the mesh + semantics and the navmesh (read beside the mesh or baked,
+// as `navmesh_source` says).
+SceneResources load_scene_resources(const std::string& mesh_path, const sim::NavMeshSettings& navmesh, sim::NavMeshSource navmesh_source,
                                     const std::vector<std::string>& structural_categories);
 
 struct EpisodeSettings {

@@ -11,7 +11,6 @@
 #include "stegnav/agent/agent_config.hpp"
 #include "stegnav/eval/sim_embodiment.hpp"
 #include "stegnav/perception/simulated_detector_config.hpp"
-#include "stegnav/sim/nav_grid.hpp"
 #include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/simulator.hpp"
 #include "stegnav/vlm/vlm_config.hpp"
@@ -25,7 +24,6 @@ struct EvalConfig {
   std::string agent = "stegnav";   // stegnav, frontier (no VLM baseline) or oracle (ground truth: an upper bound)
   sim::SimulatorConfig simulator;  // camera 1280x1280, HFOV 120, 1.5 m, tilt -30 (paper)
   double camera_pitch_deg = -30.0;  // the camera's tilt at the start of an episode
-  sim::NavGridConfig nav;          // the simulator's navigable grid (GOAT's body: radius 0.17)
   // The navmesh the metrics measure on (d0, stop distance): habitat-sim's
   // settings, GOAT-Bench's agent and rebake by default (radius 0.17, height
   // 1.41, climb 0.1, cell height 0.05); "auto" reads a scene's .navmesh

@@ -1,7 +1,7 @@
 #pragma once
 // The oracle: an upper bound, not an agent. It is told the subtask's goal
 // view points (ground truth) and walks the shortest action sequence there
-// (dataset::ActionPlanner, A* over the body's own actions), then stops. It
+// (dataset::plan_actions, A* over the body's own actions on the navmesh), then stops. It
 // lives in the evaluation stage because it reads ground truth; its results
 // are labelled agent "oracle" everywhere.
 #include <vector>

@@ -1,13 +1,18 @@
 #pragma once
-// The agent's body: a cylinder on the NavGrid moved by discrete actions, as
-// GOAT-Bench's Habitat config (allow_sliding: false): a forward step whose
-// straight segment is not walkable leaves the agent where it was and counts
-// as a collision. Per-episode state; the grid is shared read-only.
+// The agent's body: a point on the navmesh surface moved by discrete
+// actions, as Habitat moves its agent: move_forward asks NavMeshQuery::try_step
+// for the step (habitat-sim's tryStep / tryStepNoSliding), the feet follow the
+// surface up and down stairs and ramps, and the step counts as a collision
+// when it moved less than asked (Habitat's rule). allow_sliding false, as in
+// GOAT-Bench's task configs, stops the agent at the first wall its step
+// meets; true lets it slide along the wall (habitat-sim's default).
+// Per-episode state; the navmesh is shared read-only, the query is the
+// caller's (one per thread).
 #include <cstdint>
 
 #include "stegnav/core/action.hpp"
 #include "stegnav/core/camera.hpp"
-#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/navmesh.hpp"
 
 namespace stegnav::sim {
 
@@ -18,6 +23,9 @@ struct AgentBodyConfig {
   double sensor_height_m = 1.5;   // camera above the feet (in metres), in [0, 10]
   double min_pitch_deg = -90.0;   // look_down stops here (in degrees), in [-90, 0]
   double max_pitch_deg = 90.0;    // look_up stops here (in degrees), in [0, 90]
+  // a blocked step slides along the wall (habitat-sim's default) or stops at
+  // it (GOAT-Bench: allow_sliding false, config/tasks/goat_stretch_hm3d.yaml)
+  bool allow_sliding = false;
   // Throws stegnav::Error naming the bad field, e.g. "body.turn_deg = 0: must be in (0, 180]".
   void validate() const;
 };
@@ -30,20 +38,21 @@ struct AgentState {
 
 struct StepOutcome {
   bool moved = false;     // the position changed
-  bool collided = false;  // a forward step was blocked (the agent did not move)
+  bool collided = false;  // a forward step moved less than asked (it may have moved some)
 };
 
 class AgentBody {
  public:
-  // The start must be on the grid: its (x, z) column must hold a floor
-  // within 0.5 m of its y (snap it with NavGrid::snap first); its y is set
-  // to that floor. Throws stegnav::Error naming the position otherwise.
-  AgentBody(const NavGrid& grid, AgentBodyConfig config, AgentState start);
+  // The start must snap to the navmesh within 0.5 m (horizontally and
+  // vertically); the body stands at the snapped point. Throws stegnav::Error
+  // naming the position otherwise. `navmesh` must outlive the body and its
+  // copies, which share it.
+  AgentBody(NavMeshQuery* navmesh, AgentBodyConfig config, AgentState start);
 
   StepOutcome apply(Action action);
 
   const AgentState& state() const { return state_; }
-  NavNodeId node() const { return node_; }
+  NavMeshQuery& navmesh() const { return *navmesh_; }
   // Camera at sensor_height_m above the feet, with the body's yaw and pitch.
   CameraPose camera_pose() const;
   const AgentBodyConfig& config() const { return config_; }
@@ -55,10 +64,9 @@ class AgentBody {
  private:
   StepOutcome move_forward();
 
-  const NavGrid& grid_;
+  NavMeshQuery* navmesh_;
   AgentBodyConfig config_;
   AgentState state_;
-  NavNodeId node_ = kNoNavNode;
   double path_length_m_ = 0.0;
   std::int64_t step_count_ = 0;
   std::int64_t collision_count_ = 0;

@@ -29,6 +29,10 @@ class dtNavMeshQuery;
 
 namespace stegnav::sim {
 
+namespace navmesh_detail {
+class PolygonIndex;
+}
+
 // habitat-sim's NavMeshSettings, field for field, with its defaults
 // (setDefaults()). Lengths in metres; region sizes in cells (squared by
 // Recast's build); detail values in cells (scaled by cell size and height).
@@ -76,6 +80,12 @@ struct NavMeshSettings {
     a->field("filter_walkable_low_height_spans", &filter_walkable_low_height_spans);
   }
 };
+
+// GOAT-Bench's navmesh: habitat-sim's defaults with its agent (radius 0.17,
+// height 1.41; config/tasks/goat_stretch_hm3d.yaml) and the climb and cell
+// height every GOAT-Bench experiment rebakes with (0.1 m, 0.05 m;
+// config/experiments/ver_goat_monolithic.yaml). docs/navigation.md cites them.
+NavMeshSettings goat_navmesh_settings();
 
 // One connected part of the navmesh (polygons joined by Detour links).
 struct NavIsland {
@@ -186,6 +196,7 @@ class NavMeshQuery {
 
   std::shared_ptr<const NavMesh> navmesh_;
   dtNavMeshQuery* query_ = nullptr;
+  std::unique_ptr<navmesh_detail::PolygonIndex> polygons_;  // random points' triangles
 };
 
 // A scene's navmesh file, as habitat-sim looks for it beside the mesh:

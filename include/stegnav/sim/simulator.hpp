@@ -1,15 +1,16 @@
 #pragma once
-// One episode's simulator: an AgentBody on a shared NavGrid plus a renderer
-// for its camera. Scene assets (the RayCaster) and the grid are shared
+// One episode's simulator: an AgentBody on a shared NavMesh plus a renderer
+// for its camera. Scene assets (the RayCaster) and the navmesh are shared
 // read-only by many simulators in parallel threads; everything that changes
-// during an episode lives here, so use one Simulator per thread.
+// during an episode (the body, its navmesh query) lives here, so use one
+// Simulator per thread.
 #include <memory>
 #include <optional>
 
 #include "stegnav/core/action.hpp"
 #include "stegnav/core/camera.hpp"
 #include "stegnav/sim/agent_body.hpp"
-#include "stegnav/sim/nav_grid.hpp"
+#include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/renderer.hpp"
 
 namespace stegnav::sim {
@@ -26,7 +27,7 @@ struct SimulatorConfig {
 class Simulator {
  public:
   // Throws stegnav::Error for a bad config.
-  Simulator(RayCasterPtr caster, std::shared_ptr<const NavGrid> grid, SimulatorConfig config);
+  Simulator(RayCasterPtr caster, std::shared_ptr<const NavMesh> navmesh, SimulatorConfig config);
 
   // Places the agent (see AgentBody for what a valid start is) and returns
   // the observation there.
@@ -45,13 +46,16 @@ class Simulator {
   Camera camera() const;
 
   const SimulatorConfig& config() const { return config_; }
-  const NavGrid& grid() const { return *grid_; }
+  const NavMesh& navmesh() const { return *navmesh_; }
+  // The query the body steps with (this simulator's thread only).
+  NavMeshQuery& navmesh_query() const { return *query_; }
   const RayCaster& caster() const { return *caster_; }
 
  private:
   RayCasterPtr caster_;
-  std::shared_ptr<const NavGrid> grid_;
+  std::shared_ptr<const NavMesh> navmesh_;
   SimulatorConfig config_;
+  std::unique_ptr<NavMeshQuery> query_;
   std::unique_ptr<Renderer> renderer_;
   std::optional<AgentBody> body_;
   StepOutcome last_outcome_;
