@@ -71,7 +71,7 @@ int run_render(const Arguments& arguments) {
   if (kind == sim::RendererKind::embree_raw_depth) throw Error("stegnav render: --renderer must be embree or osmesa");
   const std::string out_dir = args.required("--out");
   sim::SceneLoadOptions load;
-  load.z_up = read_up_option(&args);
+  load.up = read_up_option(&args);
   args.finish();
   camera.intrinsics.validate();
 

@@ -22,19 +22,23 @@ constexpr const char* kNavMeshOptionsHelp =
     "  --cell-size M       Recast cell size in metres (default 0.05)\n"
     "  --cell-height M     Recast cell height in metres (default 0.2)\n";
 
-constexpr const char* kUpOptionHelp = "  --up y|z            the mesh file's up axis (default y; z turns it y-up as habitat-sim does)\n";
+constexpr const char* kUpOptionHelp =
+    "  --up y|z            the mesh file's up axis (default: the \"up\" of NAME.stage_config.json\n"
+    "                      beside the mesh, habitat-sim's stage config, else y; z turns it y-up\n"
+    "                      as habitat-sim does)\n";
 
-// --up y|z: true for a z-up mesh file.
-inline bool read_up_option(Args* args) {
-  const std::string up = args->value("--up").value_or("y");
-  if (up != "y" && up != "z") throw Error(cat("--up = ", up, ": must be y or z"));
-  return up == "z";
+// --up y|z; absent: the stage config's.
+inline sim::UpAxis read_up_option(Args* args) {
+  const std::optional<std::string> up = args->value("--up");
+  if (!up) return sim::UpAxis::stage_config;
+  if (*up != "y" && *up != "z") throw Error(cat("--up = ", *up, ": must be y or z"));
+  return *up == "z" ? sim::UpAxis::z : sim::UpAxis::y;
 }
 
 struct NavMeshOptions {
   sim::NavMeshSettings settings;
   sim::NavMeshSource source = sim::NavMeshSource::automatic;
-  bool z_up = false;  // --up z
+  sim::UpAxis up = sim::UpAxis::stage_config;  // --up
 };
 
 // Reads the options above into validated settings.
@@ -49,7 +53,7 @@ inline NavMeshOptions read_navmesh_options(Args* args) {
   s.cell_size_m = args->number("--cell-size", s.cell_size_m);
   s.cell_height_m = args->number("--cell-height", s.cell_height_m);
   s.validate();
-  o.z_up = read_up_option(args);
+  o.up = read_up_option(args);
   return o;
 }
 
@@ -63,7 +67,7 @@ inline NavScene load_nav_scene(const std::string& path, const NavMeshOptions& op
   sim::SceneLoadOptions load;
   load.load_semantics = false;
   load.load_textures = false;
-  load.z_up = options.z_up;
+  load.up = options.up;
   NavScene out;
   out.scene = sim::load_scene(path, load);
   out.navmesh = sim::navmesh_for_scene(out.scene->mesh, out.scene->mesh_path, out.scene->name, options.settings,

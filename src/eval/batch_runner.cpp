@@ -27,6 +27,8 @@
 #include "stegnav/eval/oracle_agent.hpp"
 #include "stegnav/eval/progress.hpp"
 #include "stegnav/results/result_store.hpp"
+#include "stegnav/sim/navmesh.hpp"
+#include "stegnav/sim/scene_loader.hpp"
 #include "stegnav/core/sha256.hpp"
 #include "stegnav/vlm/backend_factory.hpp"
 
@@ -179,6 +181,10 @@ std::map<std::string, results::DataFile> data_files(const EvalConfig& config, co
     add("scene " + relative(mesh, scenes_dir), mesh);
     for (const char* sibling : {".semantic.glb", ".semantic.txt"}) {
       if (fs::is_regular_file(stem + sibling)) add("scene " + relative(stem + sibling, scenes_dir), stem + sibling);
+    }
+    // habitat-sim's stage config, whose up axis the loader follows
+    if (const std::optional<std::string> stage = sim::stage_config_beside(mesh)) {
+      add("scene " + relative(*stage, scenes_dir), *stage);
     }
     // the habitat-sim navmesh the metrics read instead of baking one
     if (config.navmesh_source == "auto") {

@@ -3,7 +3,11 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "instance_transfer.hpp"
+#include "stegnav/core/error.hpp"
+#include "stegnav/core/json_fields.hpp"
 #include "stegnav/core/log.hpp"
 
 namespace stegnav::sim {
@@ -28,6 +32,37 @@ bool exists(const std::string& path) {
 }
 
 }  // namespace
+
+std::optional<std::string> stage_config_beside(const std::string& mesh_path) {
+  const std::string path = scene_stem(mesh_path) + ".stage_config.json";
+  if (!exists(path)) return std::nullopt;
+  return path;
+}
+
+UpAxis stage_config_up(const std::string& stage_config_path) {
+  const nlohmann::json config = read_json_file(stage_config_path);
+  const auto vector_of = [&](const char* key) -> std::optional<Vec3f> {
+    if (!config.is_object() || !config.contains(key)) return std::nullopt;
+    const nlohmann::json& v = config.at(key);
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number()) {
+      throw Error(cat(stage_config_path, ": ", key, ": expected three numbers, got ", v.dump()));
+    }
+    return Vec3f(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+  };
+  const std::optional<Vec3f> up = vector_of("up");
+  const std::optional<Vec3f> front = vector_of("front");
+  const auto is = [](const std::optional<Vec3f>& v, const Vec3f& w) { return v && (*v - w).norm() < 1e-4f; };
+  if (!up || is(up, Vec3f(0, 1, 0))) {
+    if (!front || is(front, Vec3f(0, 0, -1))) return UpAxis::y;
+  } else if (is(up, Vec3f(0, 0, 1))) {
+    if (!front || is(front, Vec3f(0, 1, 0))) return UpAxis::z;
+  }
+  const auto text = [](const std::optional<Vec3f>& v) {
+    return v ? cat("(", v->x(), ", ", v->y(), ", ", v->z(), ")") : std::string("absent");
+  };
+  throw Error(cat(stage_config_path, ": up ", text(up), ", front ", text(front),
+                  ": only y-up (up (0, 1, 0), front (0, 0, -1)) and z-up (up (0, 0, 1), front (0, 1, 0)) stages are read"));
+}
 
 std::string semantic_mesh_path(const std::string& mesh_path) { return scene_stem(mesh_path) + ".semantic.glb"; }
 std::string semantic_txt_path(const std::string& mesh_path) { return scene_stem(mesh_path) + ".semantic.txt"; }
@@ -56,7 +91,12 @@ SceneAssetPtr load_scene(const std::string& path, const SceneLoadOptions& option
       asset->triangle_instance = transfer_instances(asset->mesh, semantic_mesh, semantic_ids);
     }
   }
-  if (options.z_up) {
+  UpAxis up = options.up;
+  if (up == UpAxis::stage_config) {
+    const std::optional<std::string> stage = stage_config_beside(path);
+    up = stage ? stage_config_up(*stage) : UpAxis::y;
+  }
+  if (up == UpAxis::z) {
     // a proper rotation (determinant 1): windings and so up-facing floors are kept
     for (Vec3f& p : asset->mesh.positions_m) p = Vec3f(p.x(), p.z(), -p.y());
     asset->bounds = asset->mesh.bounds();

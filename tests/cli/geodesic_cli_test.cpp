@@ -1,12 +1,15 @@
 // `stegnav geodesic`, `stegnav navmesh` and `stegnav navgrid` run as a user would run them.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "stegnav/core/image_io.hpp"
 #include "sim/nav_test_scenes.hpp"
 #include "stegnav/scene/glb_writer.hpp"
 #include "support/eval_runs.hpp"
+#include "support/scene_files.hpp"
 #include "support/mesh_builders.hpp"
 #include "support/temp_dir.hpp"
 
@@ -181,6 +184,18 @@ TEST_CASE("navmesh cli: --up z turns a z-up mesh y-up; a floor facing down is na
   CHECK(summary.at("islands").at(0).at("max").at(2).get<double>() < 0.0);
   CHECK(run_stegnav("navmesh --scene " + shell_quote(scene) + " --up x").stderr_text.find("--up = x: must be y or z") !=
         std::string::npos);
+
+  // habitat-sim's stage config beside the mesh says z-up, as simple_room's does; --up y overrides it
+  write_text(dir.path("z_up.stage_config.json"), R"({"render_asset": "z_up.glb", "up": [0, 0, 1], "front": [0, 1, 0]})");
+  const CommandResult staged = run_stegnav("navmesh --scene " + shell_quote(scene));
+  INFO(staged.stderr_text);
+  REQUIRE(staged.exit_code == 0);
+  CHECK(nlohmann::json::parse(staged.stdout_text).at("navigable_area_m2") == summary.at("navigable_area_m2"));
+  CHECK(run_stegnav("navmesh --scene " + shell_quote(scene) + " --up y").exit_code == 1);
+  write_text(dir.path("z_up.stage_config.json"), R"({"up": [1, 0, 0]})");
+  CHECK(run_stegnav("navmesh --scene " + shell_quote(scene)).stderr_text.find(
+            "z_up.stage_config.json: up (1, 0, 0), front absent: only y-up") != std::string::npos);
+  std::filesystem::remove(dir.path("z_up.stage_config.json"));
 
   // the same floor y-up but wound facing down
   TriangleMesh down;

@@ -2,8 +2,11 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "stegnav/scene/glb_writer.hpp"
 #include "stegnav/sim/scene_loader.hpp"
+#include "support/glb_inspect.hpp"
 #include "support/mesh_builders.hpp"
 #include "support/scene_files.hpp"
 #include "support/temp_dir.hpp"
@@ -113,6 +116,49 @@ TEST_CASE("bad scene files give one clear error naming the file", "[sim]") {
     write_text(dir.path("lonely.semantic.txt"), "HM3D Semantic Annotations\n1,FF0000,\"chair\",0\n");
     CHECK_THROWS_WITH(sim::load_scene(dir.path("lonely.glb")), Catch::Contains("lonely.semantic.glb"));
   }
+}
+
+TEST_CASE("a glTF with an external buffer and texture loads like the glb, and a stage config sets its up axis", "[sim]") {
+  // the same textured quad written as .gltf + .bin + .png (as exporters such
+  // as Blender write it) and as one .glb
+  test::TempDir dir;
+  const TriangleMesh quad = test::make_textured_quad();
+  scene::write_glb(dir.path("quad.glb"), quad);
+  const test::GlbFile glb = test::parse_glb(test::read_file_bytes(dir.path("quad.glb")));
+  const nlohmann::json& glb_json = glb.json;
+  const std::string bin(glb.bin.begin(), glb.bin.end());
+  nlohmann::json gltf = glb_json;
+  gltf["buffers"] = nlohmann::json::array({{{"uri", "quad.bin"}, {"byteLength", bin.size()}}});
+  // the texture out of the buffer into its own PNG file
+  for (nlohmann::json& image : gltf["images"]) {
+    const nlohmann::json& view = glb_json["bufferViews"][image["bufferView"].get<size_t>()];
+    test::write_text(dir.path("texture.png"),
+                     bin.substr(view.value("byteOffset", size_t{0}), view["byteLength"].get<size_t>()));
+    image = {{"uri", "texture.png"}};
+  }
+  test::write_text(dir.path("quad.bin"), bin);
+  test::write_text(dir.path("quad.gltf"), gltf.dump());
+  const sim::SceneAssetPtr from_glb = sim::load_scene(dir.path("quad.glb"));
+  const sim::SceneAssetPtr from_gltf = sim::load_scene(dir.path("quad.gltf"));
+  REQUIRE(from_gltf->mesh.triangle_count() == from_glb->mesh.triangle_count());
+  CHECK(from_gltf->mesh.positions_m == from_glb->mesh.positions_m);
+  REQUIRE(from_gltf->mesh.textures.size() == 1);
+  CHECK(from_gltf->mesh.textures[0].image == from_glb->mesh.textures[0].image);
+
+  // habitat-sim's stage config: up (0, 0, 1) turns the file z-up; an explicit axis wins
+  test::write_text(dir.path("quad.stage_config.json"), R"({"up": [0, 0, 1], "front": [0, 1, 0]})");
+  REQUIRE(sim::stage_config_beside(dir.path("quad.gltf")) == dir.path("quad.stage_config.json"));
+  const sim::SceneAssetPtr staged = sim::load_scene(dir.path("quad.gltf"));
+  for (size_t i = 0; i < staged->mesh.positions_m.size(); ++i) {
+    const Vec3f& p = from_glb->mesh.positions_m[i];
+    CHECK(staged->mesh.positions_m[i].isApprox(Vec3f(p.x(), p.z(), -p.y())));
+  }
+  sim::SceneLoadOptions as_y;
+  as_y.up = sim::UpAxis::y;
+  CHECK(sim::load_scene(dir.path("quad.gltf"), as_y)->mesh.positions_m == from_glb->mesh.positions_m);
+  test::write_text(dir.path("quad.stage_config.json"), R"({"up": "z"})");
+  CHECK_THROWS_WITH(sim::load_scene(dir.path("quad.gltf")),
+                    Catch::Contains("quad.stage_config.json: up: expected three numbers, got \"z\""));
 }
 
 TEST_CASE("an OBJ mesh loads through the same path", "[sim]") {

@@ -5,6 +5,7 @@
 // When `<name>.semantic.txt` and `<name>.semantic.glb` sit beside it, every
 // render triangle gets the instance id whose colour the semantic mesh paints
 // there (COLOR_0 vertex colours looked up in semantic.txt).
+#include <optional>
 #include <string>
 
 #include "stegnav/core/mesh.hpp"
@@ -12,14 +13,29 @@
 
 namespace stegnav::sim {
 
+// The up axis of a mesh file. A z-up file (MP3D-style meshes such as
+// habitat-sim's own simple_room.glb) is turned into the y-up world frame as
+// habitat-sim turns it, world (x, y, z) = (x_f, z_f, -y_f).
+enum class UpAxis {
+  stage_config,  // habitat-sim's stage config beside the mesh says (stage_config_up); y without one
+  y,
+  z,
+};
+
 struct SceneLoadOptions {
   bool load_semantics = true;  // look for <name>.semantic.{txt,glb} beside the mesh
   bool load_textures = true;   // decode diffuse / base-colour textures
-  // The file's up axis is +z (habitat-sim's rule for MP3D-style meshes such
-  // as its own simple_room.glb): turned into the y-up world frame as
-  // habitat-sim does, world (x, y, z) = (x_f, z_f, -y_f).
-  bool z_up = false;
+  UpAxis up = UpAxis::stage_config;
 };
+
+// habitat-sim's stage config of a mesh, <dir>/<NAME>.stage_config.json (NAME
+// as for the semantic files), when it exists.
+std::optional<std::string> stage_config_beside(const std::string& mesh_path);
+// The up axis its "up" (and "front") give: y for up (0, 1, 0) (front
+// (0, 0, -1) or absent), z for up (0, 0, 1) (front (0, 1, 0) or absent), y
+// when the file has no "up". Throws stegnav::Error naming the file for
+// unreadable JSON or another frame.
+UpAxis stage_config_up(const std::string& stage_config_path);
 
 // Loads any assimp-readable triangle mesh (node transforms applied, so vertex
 // positions are in world coordinates). Throws stegnav::Error naming the file
