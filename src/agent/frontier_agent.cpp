@@ -85,8 +85,19 @@ SubtaskOutcome FrontierAgent::run_subtask(const Query& query, Embodiment& body) 
     if (best == nullptr) {
       record.goal = "explore";
       record.goal_kind = "explore";
-      for (int i = 0; i < 3 && body.actions_left() > 1; ++i) body.execute(Action::turn_left), ++record.actions;
-      if (body.actions_left() > 1) body.execute(Action::move_forward), ++record.actions;
+      Observation last;
+      last.pose = pose;
+      for (int i = 0; i < 3 && body.actions_left() > 1; ++i) last = body.execute(Action::turn_left), ++record.actions;
+      if (body.actions_left() > 1) {
+        const Observation stepped = body.execute(Action::move_forward);
+        ++record.actions;
+        // the blind step is part of the path walked
+        const double moved = (stepped.pose.position_m - last.pose.position_m).norm();
+        if (moved >= 1e-3) {
+          record.travelled_m += moved;
+          record.path.push_back(stepped.pose.position_m);
+        }
+      }
       record.outcome = "explored";
     } else {
       record.goal = cat("Frontier ", best->id.value);

@@ -7,6 +7,7 @@ namespace {
 
 constexpr int kForwardStepsBetweenReplans = 4;
 constexpr int kMaxCollisions = 3;
+constexpr double kBumpRecoveryRadiusM = 0.8;  // bumps forgotten around a walled-in body
 constexpr float kWaypointReachedM = 0.15f;
 
 
@@ -60,12 +61,18 @@ WalkResult GoalFollower::walk(const WalkRequest& request, Embodiment& body, Body
       world_->refresh(pose);
       const mapping::GridPlanner& planner = world_->planner();
       goal_cell = planner.nearest_reachable_cell(request.goal_xz, request.projection_max_m);
+      if (!goal_cell && world_->forget_blocked_near(pose.position_m, kBumpRecoveryRadiusM) > 0) {
+        // the bumps around the body may wall it in: forget them and plan again
+        world_->refresh(pose);
+        goal_cell = world_->planner().nearest_reachable_cell(request.goal_xz, request.projection_max_m);
+      }
       if (!goal_cell) {
         result.status = WalkResult::Status::unreachable;
         return result;
       }
-      goal_xz = planner.grid().center_xz(*goal_cell);
-      waypoints = planner.path_to(*goal_cell);
+      const mapping::GridPlanner& planned = world_->planner();
+      goal_xz = planned.grid().center_xz(*goal_cell);
+      waypoints = planned.path_to(*goal_cell);
       next = 0;
       forward_since_plan = 0;
     }
@@ -98,8 +105,14 @@ WalkResult GoalFollower::walk(const WalkRequest& request, Embodiment& body, Body
     ++result.actions;
     world_->integrate_motion(obs);
     const double moved = (obs.pose.position_m - pose.position_m).norm();
+    if (moved >= 1e-3) {
+      // a step that met a wall may still have moved some of the way
+      result.travelled_m += moved;
+      result.path.push_back(obs.pose.position_m);
+    }
     if (obs.collided || moved < 1e-3) {
-      world_->mark_blocked_ahead(pose, 0.3);
+      // the obstacle is just beyond where the body stopped, not beyond where the step began
+      world_->mark_blocked_ahead(obs.pose, 0.3);
       if (++collisions >= kMaxCollisions) {
         result.status = WalkResult::Status::blocked;
         result.pose = obs.pose;
@@ -107,8 +120,6 @@ WalkResult GoalFollower::walk(const WalkRequest& request, Embodiment& body, Body
       }
       forward_since_plan = kForwardStepsBetweenReplans;
     } else {
-      result.travelled_m += moved;
-      result.path.push_back(obs.pose.position_m);
       ++forward_since_plan;
     }
     pose = obs.pose;

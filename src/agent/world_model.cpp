@@ -42,6 +42,15 @@ void WorldModel::mark_blocked_ahead(const BodyPose& pose, double distance_m) {
   blocked_points_.emplace_back(ahead.x(), ahead.z());
 }
 
+size_t WorldModel::forget_blocked_near(const Vec3f& p_m, double radius_m) {
+  const size_t before = blocked_points_.size();
+  const Vec2f centre(p_m.x(), p_m.z());
+  blocked_points_.erase(std::remove_if(blocked_points_.begin(), blocked_points_.end(),
+                                       [&](const Vec2f& b) { return (b - centre).norm() <= radius_m; }),
+                        blocked_points_.end());
+  return before - blocked_points_.size();
+}
+
 void WorldModel::refresh(const BodyPose& pose) {
   grid_ = occupancy_.grid(floor_y_m_);
   if (grid_.empty()) {

@@ -48,6 +48,21 @@ std::optional<float> crossing(const Vec3f& a, const Vec3f& b, const float* c, co
   return t;
 }
 
+// Whether direction `dir` (x-z) points out of the polygon through its edge
+// c-d: along the edge's normal away from the polygon's centroid.
+bool heads_out(const dtPoly& poly, const dtMeshTile& tile, const float* c, const float* d, const Vec3f& dir) {
+  float cx = 0.0f, cz = 0.0f;
+  for (int k = 0; k < poly.vertCount; ++k) {
+    cx += tile.verts[3 * poly.verts[k]];
+    cz += tile.verts[3 * poly.verts[k] + 2];
+  }
+  cx /= static_cast<float>(poly.vertCount);
+  cz /= static_cast<float>(poly.vertCount);
+  float nx = d[2] - c[2], nz = -(d[0] - c[0]);
+  if (nx * (cx - c[0]) + nz * (cz - c[2]) > 0.0f) nx = -nx, nz = -nz;  // away from the centroid
+  return nx * dir.x() + nz * dir.z() > 0.0f;
+}
+
 }  // namespace
 
 NavMeshQuery::NavMeshQuery(std::shared_ptr<const NavMesh> navmesh)
@@ -262,6 +277,9 @@ NavStep NavMeshQuery::try_step(const Vec3f& start_m, const Vec3f& end_m, bool al
         if (portal) continue;
         const float* c = &tile->verts[3 * poly->verts[j]];
         const float* d = &tile->verts[3 * poly->verts[(j + 1) % poly->vertCount]];
+        // only a wall the step leaves its polygon through: one it heads out
+        // of, not one at its back (a start on a wall's edge walks away from it)
+        if (!heads_out(*poly, *tile, c, d, end_m - a)) continue;
         const std::optional<float> t = crossing(a, end_m, c, d);
         if (t && *t < first) first = *t;
       }

@@ -50,10 +50,11 @@ std::map<std::pair<std::string, std::string>, std::string> trace_stems(const std
   return stems;
 }
 
-// the maps the issue asks for: the first success, the first failure of each category, at most 6
-std::set<std::string> expected_maps(const std::string& run) {
+// the maps the issue asks for: the first success, the first failure of each
+// category, at most 6; with the metres each subtask walked
+std::map<std::string, double> expected_walks(const std::string& run) {
   const auto stems = trace_stems(run);
-  std::set<std::string> names;
+  std::map<std::string, double> names;
   bool success_seen = false;
   std::set<std::string> categories_seen;
   for (const nlohmann::json& line : read_jsonl(run + "/subtasks.jsonl")) {
@@ -65,8 +66,15 @@ std::set<std::string> expected_maps(const std::string& run) {
     if (!first) continue;
     const auto stem = stems.find({line.at("scene").get<std::string>(), line.at("episode").get<std::string>()});
     REQUIRE(stem != stems.end());
-    names.insert(stem->second + "_" + std::to_string(line.at("index").get<int>()) + ".png");
+    names[stem->second + "_" + std::to_string(line.at("index").get<int>()) + ".png"] =
+        line.at("path_length").get<double>();
   }
+  return names;
+}
+
+std::set<std::string> expected_maps(const std::string& run) {
+  std::set<std::string> names;
+  for (const auto& [name, walked_m] : expected_walks(run)) names.insert(name);
   return names;
 }
 
@@ -105,12 +113,14 @@ TEST_CASE("trajectory maps cli: tables draws the chosen subtasks with path and t
   REQUIRE(tables.exit_code == 0);
   CHECK(tables.stderr_text.find("warning") == std::string::npos);
 
+  const std::map<std::string, double> walks = expected_walks(run);
   const std::set<std::string> expected = expected_maps(run);
   REQUIRE(!expected.empty());
   const std::string folder = out + "/trajectories/run";
   CHECK(pngs_in(folder) == expected);
-  for (const std::string& name : expected) {
-    INFO(name);
+  size_t walked = 0;
+  for (const auto& [name, walked_m] : walks) {
+    INFO(name << ": walked " << walked_m << " m");
     const RgbImage image = read_rgb_image(folder + "/" + name);
     // a few metres of house at 40 px a metre, with the title and legend
     CHECK(image.width() >= 200);
@@ -118,9 +128,14 @@ TEST_CASE("trajectory maps cli: tables draws the chosen subtasks with path and t
     CHECK(image.height() >= 200);
     CHECK(image.height() <= 4000);
     const ColourCounts colours = count_colours(image);
-    CHECK(colours.blue > 20);
+    // the path, where the subtask walked (one that stops where it starts draws none)
+    if (walked_m >= 1.0) {
+      CHECK(colours.blue > 20);
+      ++walked;
+    }
     CHECK(colours.red > 10);
   }
+  CHECK(walked >= 1);
 }
 
 TEST_CASE("trajectory maps cli: --trajectories limits the maps and 0 draws none", "[cli]") {

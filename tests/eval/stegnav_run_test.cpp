@@ -163,7 +163,7 @@ TEST_CASE("stegnav run: each ablation switch changes the prompts as specified", 
     // a longer budget: the subtasks must reach a step whose prefilter keeps a
     // candidate of the target category (within 4 steps with gcc -O3, not with
     // clang -O1, whose floating point walks another trajectory)
-    run_with(agent::parse_ablation("sg+qig"), 12, &r);
+    run_with(agent::parse_ablation("sg+qig"), 20, &r);
     CHECK(r.count(K::instance_grounding) > 0);
     CHECK(all_contain(r, K::instance_grounding, "Target category:"));
     CHECK_FALSE(any_contains(r, K::navigation, " gain "));

@@ -153,6 +153,31 @@ TEST_CASE("navmesh: a step into a wall slides along it, or stops without sliding
   CHECK(slide.position_m.z() > 0.4f);                        // slid along z
   CHECK(stop.position_m.z() < 0.3f);                         // stopped where it met the wall
   CHECK(stop.position_m.x() - start.x() == Approx(stop.position_m.z() - start.z()).margin(0.02));  // on the segment
+  // from where it stopped, at the wall, a step away from the wall (back,
+  // and along it turned away) is free: the wall behind it does not count
+  for (const Vec3f& away : {Vec3f(-0.25f, 0, 0), Vec3f(-0.2f, 0, -0.15f), Vec3f(-0.05f, 0, 0.2f)}) {
+    const NavStep back = query.try_step(stop.position_m, stop.position_m + away, false);
+    INFO("away (" << away.x() << ", " << away.z() << ")");
+    CHECK_FALSE(back.collided);
+    CHECK((back.position_m - stop.position_m).norm() == Approx(away.norm()).margin(0.21));
+    CHECK(std::hypot(back.position_m.x() - stop.position_m.x() - away.x(),
+                     back.position_m.z() - stop.position_m.z() - away.z()) < 1e-3);
+  }
+  // a body standing right on the wall's edge (where a sliding step leaves
+  // it) walks away from the wall freely too
+  const NavStep on_edge = query.try_step(Vec3f(1.5f, 0, 0.2f), Vec3f(2.5f, 0, 0.2f), true);
+  REQUIRE(on_edge.collided);
+  for (const Vec3f& away : {Vec3f(-0.25f, 0, 0), Vec3f(-0.2f, 0, 0.15f)}) {
+    const NavStep back = query.try_step(on_edge.position_m, on_edge.position_m + away, false);
+    INFO("from the edge, away (" << away.x() << ", " << away.z() << ")");
+    CHECK_FALSE(back.collided);
+    CHECK(std::hypot(back.position_m.x() - on_edge.position_m.x() - away.x(),
+                     back.position_m.z() - on_edge.position_m.z() - away.z()) < 1e-3);
+  }
+  // and once more into the wall: no move, a collision
+  const NavStep again = query.try_step(stop.position_m, stop.position_m + Vec3f(0.25f, 0, 0.25f), false);
+  CHECK(again.collided);
+  CHECK((again.position_m - stop.position_m).norm() < 2e-3f);
   const NavStep free_step = query.try_step(Vec3f(0, 0, 0), Vec3f(0.25f, 0, 0), false);
   CHECK_FALSE(free_step.collided);
   CHECK(free_step.position_m.x() == Approx(0.25f).margin(1e-3));

@@ -38,6 +38,9 @@ class WorldModel {
   void integrate_motion(const Observation& observation);
   // A forward step that bumped: the cells just ahead are marked blocked.
   void mark_blocked_ahead(const BodyPose& pose, double distance_m);
+  // Forgets the bumps within radius_m of p (a recovery when they wall the
+  // body in, as a robot clears its costmap); returns how many were forgotten.
+  size_t forget_blocked_near(const Vec3f& p_m, double radius_m);
 
   // Re-plans from the body's position on the current map; recomputes rooms
   // and frontiers. Call after integrating.

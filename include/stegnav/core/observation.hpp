@@ -27,7 +27,7 @@ struct View {
 struct Observation {
   BodyPose pose;            // where the body stands
   std::vector<View> views;  // one view after an action, seven in a look-around
-  bool collided = false;    // the last move_forward was blocked (a bump sensor)
+  bool collided = false;    // the last move_forward met an obstacle (a bump sensor); it may have moved some
 };
 
 }  // namespace stegnav
