@@ -24,8 +24,9 @@ ImageGoal read_image_goal(const JsonNode& node) {
   if (!(image.hfov_deg > 0.0 && image.hfov_deg < 180.0)) node.at("hfov").fail("must be in (0, 180)");
   const JsonNode dims = node.at("image_dimensions");
   dims.expect_size(2);
-  image.width_px = dims.element(0).integer();
-  image.height_px = dims.element(1).integer();
+  // habitat-sim's resolution order: [height, width]
+  image.height_px = dims.element(0).integer();
+  image.width_px = dims.element(1).integer();
   if (image.width_px < 1 || image.height_px < 1) dims.fail("must be positive");
   image.frame_coverage = node.at("frame_coverage").number();
   image.object_coverage = node.at("object_coverage").number();

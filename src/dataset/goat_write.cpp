@@ -27,7 +27,7 @@ nlohmann::json image_goal_json(const ImageGoal& image) {
   nlohmann::json json = {{"position", {image.position_m.x(), image.position_m.y(), image.position_m.z()}},
                          {"rotation", image.rotation_xyzw},
                          {"hfov", image.hfov_deg},
-                         {"image_dimensions", {image.width_px, image.height_px}},
+                         {"image_dimensions", {image.height_px, image.width_px}},  // [height, width], as habitat-sim reads it
                          {"frame_coverage", image.frame_coverage},
                          {"object_coverage", image.object_coverage}};
   if (!image.image_path.empty()) json["image_path"] = image.image_path;

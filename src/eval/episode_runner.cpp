@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <chrono>
 #include <limits>
 #include <set>
@@ -10,6 +11,7 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/image_io.hpp"
+#include "stegnav/core/log.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"
 #include "stegnav/dataset/ids.hpp"
 #include "stegnav/eval/error_analysis.hpp"
@@ -76,7 +78,7 @@ Camera image_goal_camera(const dataset::ImageGoal& goal) {
 }
 
 Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
-                        const std::string& episode_dir) {
+                 const std::string& episode_dir, const GoalImageRenderer& render_goal) {
   const dataset::Subtask& subtask = episode.tasks.at(task);
   Query query;
   query.category = subtask.object_category;
@@ -93,11 +95,15 @@ Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& epis
     }
   } else {
     const dataset::ImageGoal& image = goal.image_goals.at(static_cast<size_t>(subtask.image_index));
-    if (image.image_path.empty()) {
-      throw Error(cat(dataset::episode_context(file, episode), "subtask ", task, ": image goal ",
-                      subtask.image_index, " of ", goal.object_id.str(), " has no image file"));
+    // the PNG beside the episode file is a cache of the render; GOAT-Bench's
+    // files have none, only the camera
+    const std::string cached = image.image_path.empty() ? "" : episode_dir + "/" + image.image_path;
+    if (!cached.empty() && std::filesystem::is_regular_file(cached)) {
+      query.reference_image = read_rgb_image(cached);
+    } else {
+      if (!cached.empty()) log_warn(cached, ": missing; the image goal is rendered from its camera instead");
+      query.reference_image = render_goal(image_goal_camera(image));
     }
-    query.reference_image = read_rgb_image(episode_dir + "/" + image.image_path);
   }
   return query;
 }
@@ -121,6 +127,15 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
                      settings.seed, input.episode_index);
   // d0 and the stop distance as Habitat measures them: on the navmesh
   sim::NavMeshQuery geodesic(scene.navmesh);
+  // image goals without their PNG, rendered from their camera as GOAT-Bench
+  // rendered them (its own HFOV and size); made on the first such goal
+  std::unique_ptr<sim::Renderer> goal_renderer;
+  const GoalImageRenderer render_goal = [&](const Camera& camera) {
+    if (!goal_renderer) goal_renderer = sim::make_renderer(settings.simulator.renderer, scene.caster, settings.simulator.render);
+    sim::Frame frame;
+    goal_renderer->render(camera, &frame);
+    return frame.rgb;
+  };
 
   agent::EpisodeContext context;
   context.seed = settings.seed ^ (input.episode_index * 0x9E3779B97F4A7C15ull);
@@ -163,7 +178,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
         throw Error(cat(dataset::episode_context(file, episode), "subtask ", t,
                         ": no view point of the goal is reachable from the start"));
       }
-      Query query = make_query(file, episode, t, input.episode_dir);
+      Query query = make_query(file, episode, t, input.episode_dir, render_goal);
       if (query.modality == QueryModality::image) {
         // the detector runs on the goal image too: re-render its camera
         const dataset::ImageGoal& goal =

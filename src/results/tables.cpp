@@ -1,6 +1,7 @@
 #include "stegnav/results/tables.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <filesystem>
@@ -48,6 +49,14 @@ constexpr int kPaperFullFailures[] = {27, 18, 16, 14, 6};
 std::string reported(double value) {
   char text[16];
   std::snprintf(text, sizeof(text), "%.1f", value);
+  return text;
+}
+
+// a distance as a caption gives it: "1.0", "0.25"
+std::string metres_text(double metres) {
+  char text[16];
+  const bool tenths = std::abs(metres * 10.0 - std::round(metres * 10.0)) < 1e-9;
+  std::snprintf(text, sizeof(text), tenths ? "%.1f" : "%.2f", metres);
   return text;
 }
 
@@ -120,6 +129,7 @@ TableRun load_table_run(const std::string& run_dir) {
     wall_seconds = read_json_file(summary_path).value("wall_seconds", 0.0);
   }
   run.subtasks = results.subtasks;
+  run.episodes = results.episodes;
   try {
     run.summary = summarise_run(results.subtasks, results.episodes, dataset::success_protocol(run.manifest.protocol),
                                 run.manifest.profile, wall_seconds);
@@ -163,6 +173,59 @@ Table main_results_table(const std::vector<TableRun>& runs) {
   add_reported(&paper, kPaperMain);
   for (int i = 0; i < 6; ++i) paper.push_back(Cell::of(kNone));
   table.rows.push_back(paper);
+  return table;
+}
+
+RunSummary summary_under(const TableRun& run, const dataset::SuccessProtocol& protocol) {
+  std::vector<SubtaskResult> rescored = run.subtasks;
+  for (SubtaskResult& s : rescored) {
+    const dataset::SubtaskScore score = dataset::score_subtask(s.record, protocol);
+    s.success = score.success && !s.crashed;
+    s.spl = s.success ? score.spl : 0.0;
+  }
+  return summarise_run(std::move(rescored), run.episodes, protocol, run.manifest.profile, 0.0);
+}
+
+Table success_protocols_table(const std::vector<TableRun>& runs) {
+  const dataset::SuccessProtocol protocols[] = {dataset::success_protocol("paper"),
+                                                dataset::success_protocol("goat-official")};
+  Table table;
+  table.name = "success_protocols";
+  table.title = "Both success protocols";
+  std::set<std::string> profiles;
+  for (const TableRun& run : runs) profiles.insert(run.manifest.profile);
+  table.caption = cat("SR and SPL (in %) of each run scored under the paper's protocol (success within ",
+                      metres_text(protocols[0].success_distance_m), " m of a view point) and GOAT-Bench's official one (",
+                      metres_text(protocols[1].success_distance_m), " m), both from the run's own lines (the stop distance is "
+                      "recorded); Ran under: the protocol the run was evaluated with. Profiles: ",
+                      [&] {
+                        std::string names;
+                        for (const std::string& p : profiles) names += (names.empty() ? "" : ", ") + p;
+                        return names;
+                      }(),
+                      ".");
+  table.groups = {{"", 1}, {"", 1}, {"", 1}};
+  table.columns = {"Method", "Source", "Ran under"};
+  for (const dataset::SuccessProtocol& protocol : protocols) {
+    const std::string at = cat(" at ", metres_text(protocol.success_distance_m), " m");
+    table.groups.push_back({cat("Overall", at), 2});
+    table.groups.push_back({cat("Object", at), 2});
+    table.groups.push_back({cat("Language", at), 2});
+    table.groups.push_back({cat("Image", at), 2});
+    for (int k = 0; k < 4; ++k) {
+      table.columns.push_back("SR");
+      table.columns.push_back("SPL");
+    }
+  }
+  for (const TableRun& run : runs) {
+    std::vector<Cell> row = {Cell::of(run.label), Cell::of(run_folder_name(run.folder)), Cell::of(run.manifest.protocol)};
+    for (const dataset::SuccessProtocol& protocol : protocols) {
+      const RunSummary summary = summary_under(run, protocol);
+      add_scores(&row, summary.metrics.subtask_mean);
+      for (dataset::Modality m : dataset::kModalities) add_scores(&row, modality_scores(summary, m));
+    }
+    table.rows.push_back(row);
+  }
   return table;
 }
 
@@ -446,7 +509,10 @@ TablesOutput write_tables(const std::vector<std::string>& run_dirs, const std::s
     for (const char* extension : {".csv", ".md", ".tex"}) output.files.push_back(out_dir + "/" + table.name + extension);
     output.markdown += to_markdown(table) + "\n";
   };
-  if (!goat.empty()) emit(main_results_table(goat));
+  if (!goat.empty()) {
+    emit(main_results_table(goat));
+    emit(success_protocols_table(goat));
+  }
   if (!objectnav.empty()) emit(objectnav_table(objectnav));
   if (!sweep_runs.empty()) {
     emit(ablation_table(sweep_runs));

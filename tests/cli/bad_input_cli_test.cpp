@@ -424,7 +424,7 @@ TEST_CASE("bad input: an unknown category is one line naming file, episode and f
   check_one_error_line(stegnav_in_source("dataset stats " + shell_quote(split)), parts);
 }
 
-TEST_CASE("bad input: a missing image-goal file fails its subtask, a broken image-goal reference is one line",
+TEST_CASE("bad input: a missing image-goal file is rendered from its camera, a broken image-goal reference is one line",
           "[cli]") {
   const House& h = house();
   TempDir dir("stegnav-bad-image");
@@ -450,8 +450,18 @@ TEST_CASE("bad input: a missing image-goal file fails its subtask, a broken imag
   const std::string missing = split + "/content/" + png;
   REQUIRE(fs::remove(missing));
   const std::string out = dir.path("run");
-  check_recorded_failure(stegnav_in_source(eval_command(h.scenes, split, out)), out, /*episode_crashed=*/false, 0,
-                         missing + ": cannot read image (missing file)");
+  // the PNG is a cache of the render: the goal is rendered from its camera, with one warning naming the file
+  const CommandResult run = stegnav_in_source(eval_command(h.scenes, split, out));
+  INFO(run.stderr_text);
+  CHECK(run.exit_code == 0);
+  const std::vector<std::string> messages = message_lines(run);
+  REQUIRE(messages.size() == 1);
+  CHECK(contains(messages[0], "warning: " + missing + ": missing; the image goal is rendered from its camera instead"));
+  const std::vector<json> subtasks = read_jsonl(out + "/subtasks.jsonl");
+  const json* first = line_of(subtasks, "0", 0);
+  REQUIRE(first != nullptr);
+  CHECK(first->at("crashed") == false);
+  CHECK(first->at("modality") == "image");
 
   // an image goal index beyond the instance's image_goals: the file is rejected as read
   json broken = bad;

@@ -62,6 +62,33 @@ void write_sweep_json(const std::string& sweep, std::initializer_list<const char
 
 }  // namespace
 
+TEST_CASE("tables: every GOAT run under both success protocols, from its own lines", "[results]") {
+  const TempDir dir;
+  // run a, its first success stopping 0.1 m from a view point, the others 0.5 m
+  std::vector<std::vector<results::SubtaskResult>> a = run_a();
+  a[0][0].record.stop_distance_m = 0.1;
+  write_run(dir.path("a"), manifest_of("stegnav", "full"), a, 10.0);
+  // run b evaluated under goat-official: its one success stopped 0.2 m away
+  std::vector<std::vector<results::SubtaskResult>> b = run_b();
+  b[0][0].record.stop_distance_m = 0.2;
+  write_run(dir.path("b"), manifest_of("stegnav", "sg", "goat-official"), b, 10.0);
+  const results::TablesOutput out = results::write_tables({dir.path("a"), dir.path("b")}, "", dir.path("tables"));
+  const std::string md = read_text(dir.path("tables/success_protocols.md"));
+  INFO(md);
+  CHECK_THAT(md, Catch::Contains("| Method | Source | Ran under | Overall at 1.0 m SR | Overall at 1.0 m SPL |"));
+  CHECK_THAT(md, Catch::Contains("Overall at 0.25 m SR"));
+  // a at 1.0 m: 3 of 5 (SPL 0.5, 1.0, 0.8); at 0.25 m only its first (SPL 0.5): 1 of 5
+  CHECK_THAT(md, Catch::Contains("| stegnav (full) | a | paper | " + pct(3, 5) + " | " + pct(2.3, 5) + " | " + pct(1, 2) +
+                                 " | " + pct(0.5, 2) + " | 100.0 | 100.0 | 50.0 | 40.0 | " + pct(1, 5) + " | " +
+                                 pct(0.5, 5) + " | " + pct(1, 2) + " | " + pct(0.5, 2) + " | 0.0 | 0.0 | 0.0 | 0.0 |"));
+  // b: the same 1 of 4 under either (0.2 m is within both)
+  CHECK_THAT(md, Catch::Contains("| stegnav (sg) | b | goat-official | " + pct(1, 4) + " | " + pct(1, 4) + " | "));
+  CHECK_THAT(md, Catch::Contains("Ran under: the protocol the run was evaluated with"));
+  CHECK(std::filesystem::exists(dir.path("tables/success_protocols.csv")));
+  CHECK(std::filesystem::exists(dir.path("tables/success_protocols.tex")));
+  CHECK_THAT(out.markdown, Catch::Contains("Both success protocols"));
+}
+
 TEST_CASE("tables: main results, errors and figures from hand-made run folders", "[results]") {
   const TempDir dir;
   write_run(dir.path("a"), manifest_of("stegnav", "full"), run_a(), 10.0);
@@ -106,7 +133,7 @@ TEST_CASE("tables: main results, errors and figures from hand-made run folders",
     REQUIRE(bytes.size() > 1000);
     CHECK(bytes.substr(1, 3) == "PNG");
   }
-  CHECK(out.files.size() == 8);
+  CHECK(out.files.size() == 11);  // the success protocols table too
   CHECK_THAT(out.markdown, Catch::Contains(row_a));
 }
 

@@ -3,6 +3,7 @@
 // subtask from where the previous one ended, scores each under the
 // protocol, and analyses each failure with ground truth.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -69,8 +70,15 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
 // The camera an image goal was rendered from.
 Camera image_goal_camera(const dataset::ImageGoal& goal);
 
-// The agent's query for subtask `task` (reads an image goal's PNG).
+// Renders the scene from a camera (an image goal's).
+using GoalImageRenderer = std::function<RgbImage(const Camera& camera)>;
+
+// The agent's query for subtask `task`. An image goal's picture is its PNG
+// beside the episode file when there is one (our generator writes it, a
+// cache), else rendered from the goal's camera (GOAT-Bench's files hold only
+// the camera: position, rotation, HFOV, size) with `render_goal`; the camera
+// itself never reaches the agent.
 Query make_query(const dataset::GoatFile& file, const dataset::GoatEpisode& episode, size_t task,
-                        const std::string& episode_dir);
+                 const std::string& episode_dir, const GoalImageRenderer& render_goal);
 
 }  // namespace stegnav::eval

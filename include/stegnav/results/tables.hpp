@@ -26,7 +26,13 @@ struct TableRun {
   Manifest manifest;
   RunSummary summary;  // recomputed from the done episodes' lines
   std::vector<SubtaskResult> subtasks;  // the done episodes' subtask lines (for paired comparisons)
+  std::vector<EpisodeResult> episodes;  // the done episodes' lines
 };
+
+// The run's summary with every subtask scored again under `protocol`: the
+// lines record the stop distance, so any protocol scores any run (a subtask
+// that crashed stays failed).
+RunSummary summary_under(const TableRun& run, const dataset::SuccessProtocol& protocol);
 
 // Throws stegnav::Error naming the folder when its manifest or lines are bad.
 TableRun load_table_run(const std::string& run_dir);
@@ -34,6 +40,10 @@ TableRun load_table_run(const std::string& run_dir);
 void disambiguate_labels(std::vector<TableRun>* runs);
 
 Table main_results_table(const std::vector<TableRun>& runs);
+// Each GOAT run's SR and SPL under both success protocols, side by side from
+// the same lines: the paper's (1.0 m) and GOAT-Bench's official (0.25 m),
+// overall and per modality.
+Table success_protocols_table(const std::vector<TableRun>& runs);
 Table objectnav_table(const std::vector<TableRun>& runs);
 // `sweep_runs` in any order with their sweep config names as manifest.ablation
 // or folder names; rows come out in sweep_configs() order.
