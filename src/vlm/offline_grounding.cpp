@@ -60,7 +60,7 @@ double description_match(const DescriptionFacts& facts, const std::string& targe
   std::vector<bool> used(instance.near.size(), false);
   const auto find_near = [&](const std::string& category) {
     for (size_t i = 0; i < instance.near.size(); ++i) {
-      if (!used[i] && instance.near[i] == category) {
+      if (!used[i] && same_thing(instance.near[i], category)) {
         used[i] = true;
         return true;
       }
@@ -126,7 +126,7 @@ std::string answer_grounding(const PromptText& prompt, const Context& context) {
       best = std::max(best, sim[i]);
     }
   }
-  const DescriptionFacts facts = description ? read_description(*description, context.priors.colour_names())
+  const DescriptionFacts facts = description ? read_description(*description, context.priors.colour_names(), target)
                                              : DescriptionFacts{};
   std::string reply;
   for (size_t i = 0; i < candidates.size(); ++i) {

@@ -24,7 +24,7 @@ std::string answer_identity(const PromptText& prompt, const Context& context) {
     if (!text) continue;
     IdentityGoal goal;
     goal.query = read_question(*text, categories);
-    goal.facts = read_description(goal.query.description, context.priors.colour_names());
+    goal.facts = read_description(goal.query.description, context.priors.colour_names(), goal.query.category);
     goal.image = prompt.image_after(i);
     goals.push_back(goal);
   }

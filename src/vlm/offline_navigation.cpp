@@ -44,7 +44,7 @@ NavigationGoal read_goal(const PromptText& prompt, const EventGraph& graph, cons
   if (graph.modality == "object") goal.modality = Modality::object;
   if (graph.modality == "image") goal.modality = Modality::image;
   if (graph.modality == "description" || graph.modality == "language") goal.modality = Modality::description;
-  goal.facts = read_description(facts.description, context.priors.colour_names());
+  goal.facts = read_description(facts.description, context.priors.colour_names(), goal.target);
   if (goal.reference != nullptr) {
     goal.reference_feature = appearance(*goal.reference);
     goal.reference_windows = reference_windows(*goal.reference);

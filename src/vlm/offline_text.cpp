@@ -8,15 +8,21 @@
 #include "reply_text.hpp"
 
 namespace stegnav::vlm::offline {
-namespace {
 
 bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 
-// The word starting at `pos` (letters, digits, '_').
 std::string word_at(const std::string& text, size_t pos) {
   size_t end = pos;
   while (end < text.size() && is_word_char(text[end])) ++end;
   return text.substr(pos, end - pos);
+}
+
+std::string drop_article(std::string text) {
+  text = detail::trim(text);
+  for (const char* article : {"the ", "another ", "a ", "an "}) {
+    if (text.rfind(article, 0) == 0) return detail::trim(text.substr(std::string(article).size()));
+  }
+  return text;
 }
 
 // The earliest category of `categories` named in `text` (with '_' or spaces),
@@ -46,27 +52,29 @@ std::string first_category_in(const std::string& text, const std::set<std::strin
   return best;
 }
 
-// Text up to the first of `stops` (or all of it).
-std::string until_any(const std::string& text, const std::vector<std::string>& stops) {
-  size_t end = text.size();
-  for (const std::string& stop : stops) end = std::min(end, text.find(stop));
-  return text.substr(0, end);
+}  // namespace stegnav::vlm::offline
+
+namespace stegnav::vlm {
+
+bool names_category(std::string_view text, const std::string& category) {
+  return !offline::first_category_in(detail::lower(text), {offline::normal_category(category)}).empty();
 }
 
-std::string drop_article(std::string text) {
-  text = detail::trim(text);
-  for (const char* article : {"the ", "another ", "a ", "an "}) {
-    if (text.rfind(article, 0) == 0) return detail::trim(text.substr(std::string(article).size()));
-  }
-  return text;
-}
+}  // namespace stegnav::vlm
 
-}  // namespace
+namespace stegnav::vlm::offline {
 
 std::string normal_category(std::string_view text) {
   std::string out = detail::lower(detail::trim(text));
   std::replace(out.begin(), out.end(), ' ', '_');
   return out;
+}
+
+bool same_thing(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const auto head = [](const std::string& s) { return s.substr(s.rfind('_') + 1); };
+  const bool a_plain = a.find('_') == std::string::npos, b_plain = b.find('_') == std::string::npos;
+  return (a_plain && head(b) == a) || (b_plain && head(a) == b);
 }
 
 std::string normal_room(std::string_view text) {
@@ -186,45 +194,6 @@ QuestionFacts read_question(std::string_view question, const std::set<std::strin
       text.find(' ', 4) != std::string::npos) {
     facts.modality = Modality::description;
     facts.description = std::string(detail::trim(question));
-  }
-  return facts;
-}
-
-DescriptionFacts read_description(std::string_view text_in, const std::set<std::string>& colours) {
-  DescriptionFacts facts;
-  const std::string text = detail::lower(detail::trim(text_in));
-  const std::string head = until_any(text, {" in the ", ",", " next to ", " on the "});
-  size_t pos = 0;
-  while (pos < head.size() && facts.colour.empty()) {
-    while (pos < head.size() && !is_word_char(head[pos])) ++pos;
-    const std::string word = word_at(head, pos);
-    if (colours.count(word) > 0) facts.colour = word;
-    pos += std::max<size_t>(word.size(), 1);
-  }
-  const size_t in = text.find(" in the ");
-  if (in != std::string::npos) {
-    facts.room = normal_room(until_any(text.substr(in + 8), {",", " next to ", " on the "}));
-  }
-  const size_t on = text.find(" on the ");
-  if (on != std::string::npos) {
-    const std::string support = normal_category(until_any(text.substr(on + 8), {",", " next to ", " in the "}));
-    if (support != "floor" && support != "wall") facts.support = support;
-  }
-  const size_t next = text.find("next to ");
-  if (next != std::string::npos) {
-    std::string list = text.substr(next + 8);
-    while (!list.empty() && (list.back() == '.' || list.back() == '?' || list.back() == '"')) list.pop_back();
-    // "the bed, the lamp and another chair"
-    size_t start = 0;
-    while (start <= list.size()) {
-      size_t comma = list.find(',', start);
-      size_t and_ = list.find(" and ", start);
-      size_t end = std::min(comma, and_);
-      const std::string item = drop_article(list.substr(start, end == std::string::npos ? std::string::npos : end - start));
-      if (!item.empty()) facts.next_to.push_back(normal_category(item));
-      if (end == std::string::npos) break;
-      start = end + (end == comma ? 1 : 5);
-    }
   }
   return facts;
 }

@@ -9,6 +9,8 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
+#include "stegnav/vlm/description_facts.hpp"
+
 namespace stegnav::vlm::offline {
 
 // Lower case, trimmed, spaces as '_' (the dataset's spelling: kitchen_counter).
@@ -43,19 +45,23 @@ struct QuestionFacts {
 // `categories` helps when the question names its category only inside a description.
 QuestionFacts read_question(std::string_view question, const std::set<std::string>& categories);
 
-// The facts of a description ("the red chair in the bedroom, on the rug,
-// next to the bed and the lamp"); empty strings when absent.
-struct DescriptionFacts {
-  std::string colour;                // a word of the colour vocabulary
-  std::string room;                  // normal_room spelling
-  std::string support;               // category it stands on ("" for floor / wall)
-  std::vector<std::string> next_to;  // neighbour categories, normal_category spelling
-  bool empty() const { return colour.empty() && room.empty() && support.empty() && next_to.empty(); }
-  bool operator==(const DescriptionFacts& o) const {
-    return colour == o.colour && room == o.room && support == o.support && next_to == o.next_to;
-  }
-};
-DescriptionFacts read_description(std::string_view text, const std::set<std::string>& colours);
+using vlm::DescriptionFacts;
+using vlm::DescriptionRelation;
+using vlm::RelationKind;
+using vlm::names_category;
+using vlm::read_description;
+
+// True when two normal_category spellings name the same kind of thing: equal,
+// or one is the other's head noun ("bath_sink" and "sink", "table_lamp" and
+// "lamp"), as descriptions qualify what a detector's vocabulary names plainly.
+bool same_thing(const std::string& a, const std::string& b);
+
+// Word helpers the text readers share.
+bool is_word_char(char c);
+// The word starting at `pos` (letters, digits, '_').
+std::string word_at(const std::string& text, size_t pos);
+// `text` without a leading article ("the", "a", "an", "another").
+std::string drop_article(std::string text);
 
 // Two decimals, as the prompts write numbers.
 std::string fixed2(double value);

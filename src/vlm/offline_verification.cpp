@@ -2,6 +2,8 @@
 // lists the target close enough (and, for instance queries, its view agrees
 // with the reference image or the description's colour, and the
 // observations show a neighbour the description names).
+#include <algorithm>
+
 #include "offline_graph.hpp"
 #include "offline_image.hpp"
 #include "offline_rules.hpp"
@@ -27,18 +29,26 @@ std::string answer_verification(const PromptText& prompt, const Context& context
     for (const SeenLabel& l : o.labels) categories.insert(l.category);
   }
   const QuestionFacts query = read_question(question, categories);
-  const DescriptionFacts facts = read_description(query.description, context.priors.colour_names());
+  const DescriptionFacts facts = read_description(query.description, context.priors.colour_names(), query.category);
   std::optional<Feature> reference_feature;
   if (query.modality == Modality::image && reference != nullptr) reference_feature = appearance(*reference);
 
   // a description that names the target's neighbours (next to, on): the
-  // terminal observations must show one of them too
-  std::vector<std::string> context_named = facts.next_to;
-  if (!facts.support.empty()) context_named.push_back(facts.support);
+  // terminal observations must show one of them too, of those a detector
+  // could name at all (a description names many things no vocabulary has:
+  // "a teddy bear", "sailboats")
+  std::vector<std::string> context_named;
+  std::vector<std::string> named_in_description = facts.next_to;
+  if (!facts.support.empty()) named_in_description.push_back(facts.support);
+  for (const std::string& named : named_in_description) {
+    const bool nameable = std::any_of(categories.begin(), categories.end(),
+                                      [&](const std::string& c) { return same_thing(c, named); });
+    if (nameable) context_named.push_back(named);
+  }
   bool context_seen = context_named.empty() || query.modality != Modality::description;
   for (const Observation& o : observations) {
     for (const SeenLabel& l : o.labels) {
-      for (const std::string& named : context_named) context_seen |= l.category == named;
+      for (const std::string& named : context_named) context_seen |= same_thing(l.category, named);
     }
   }
 
