@@ -24,7 +24,7 @@ const Command kCommands[] = {
     {"bench", "benchmarks (bench render: frames/s of the renderers)", stegnav::cli::run_bench},
     {"gen-scenes", "generate furnished houses in HM3D's file layout", stegnav::cli::run_gen_scenes},
     {"scene-sheet", "contact sheet of a generated scene: map and rendered views", stegnav::cli::run_scene_sheet},
-    {"dataset", "dataset stats: what a GOAT-Bench or ObjectNav episode split holds", stegnav::cli::run_dataset},
+    {"dataset", "dataset stats / compare: what an episode split holds; two splits side by side", stegnav::cli::run_dataset},
     {"gen-episodes", "generate GOAT-Bench or ObjectNav episodes for generated scenes", stegnav::cli::run_gen_episodes},
     {"tables", "the paper's tables and figures (CSV, Markdown, LaTeX, PNG) from run folders", stegnav::cli::run_tables},
     {"report", "a static HTML site of run folders: tables, every subtask, its decisions and prompts", stegnav::cli::run_report},

@@ -1,4 +1,4 @@
-// `stegnav dataset stats` and `stegnav gen-episodes` as a user runs them.
+// `stegnav dataset stats`, `stegnav dataset compare` and `stegnav gen-episodes` as a user runs them.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -41,6 +41,54 @@ TEST_CASE("dataset cli: stats --json on the real val_unseen files", "[cli]") {
   const nlohmann::json one = stats_json(split + "/content/TEEsavR23oF.json.gz");
   CHECK(one.at("episodes") == 10);
   CHECK(one.at("subtasks") == 73);
+}
+
+TEST_CASE("dataset cli: compare the real val_unseen files with a generated split, its scenes read", "[cli]") {
+  const std::string real = source_dir() + "/../shared/reference/goat_bench/val_unseen";
+  if (!std::filesystem::is_directory(real + "/content")) {
+    WARN("GOAT-Bench reference files absent (" << real << "/content): test skipped");
+    return;
+  }
+  const TempDir dir;
+  make_tiny_split(dir.root());
+  const CommandResult result = run_stegnav("dataset compare " + shell_quote(real) + " " + shell_quote(dir.path("episodes")) +
+                                           " --json --scenes - --scenes " + shell_quote(dir.path("scenes")));
+  INFO(result.stderr_text);
+  REQUIRE(result.exit_code == 0);
+  const nlohmann::json both = nlohmann::json::parse(result.stdout_text);
+  const nlohmann::json& r = both.at("real");
+  // the real files' figures (also /work/notes-style counts in docs/datasets.md)
+  CHECK(r.at("subtasks") == 149);
+  CHECK(r.at("episodes") == 20);
+  CHECK(r.at("modality_share").at("object").get<double>() == Approx(51.0 / 149));
+  CHECK(r.at("instance_subtasks") == 98);
+  CHECK(r.at("distractor_share").get<double>() == Approx(21.0 / 98));  // 16 description + 5 image, all in TEEsavR23oF
+  CHECK(r.at("storeys_per_scene").at("median") == 2.0);
+  CHECK(r.at("multi_storey_scene_share") == 1.0);
+  CHECK(r.at("one_storey_episode_share") == 1.0);
+  CHECK(r.at("view_points_per_instance").at("median") == 10.0);
+  CHECK(r.at("image_frame_coverage").at("n") == 43);
+  CHECK_FALSE(r.contains("scene_facts"));
+  // the generated split, its scenes read: objects, rooms, navmesh, geodesics
+  const nlohmann::json& s = both.at("synth");
+  REQUIRE(s.contains("scene_facts"));
+  CHECK(s.at("scene_facts").at("objects_per_scene").at("median").get<double>() > 10);
+  CHECK(s.at("scene_facts").at("rooms_per_scene").at("median").get<double>() >= 2);
+  CHECK(s.at("scene_facts").at("navigable_area_m2").at("median").get<double>() > 10);
+  CHECK(s.at("scene_facts").at("start_goal_geodesic_m").at("n").get<int>() == s.at("episodes").get<int>());
+  CHECK(s.at("scene_facts").at("start_goal_geodesic_m").at("median").get<double>() >=
+        s.at("start_goal_euclidean_m").at("median").get<double>() - 1e-6);
+  // the table
+  const CommandResult table = run_stegnav("dataset compare " + shell_quote(real) + " " + shell_quote(dir.path("episodes")));
+  REQUIRE(table.exit_code == 0);
+  CHECK(table.stdout_text.find("| description and image subtasks with >= 2 same-category instances | 21.4 % |") !=
+        std::string::npos);
+  // bad input: an ObjectNav or empty split, too many --scenes
+  CHECK(run_stegnav("dataset compare " + shell_quote(real)).exit_code == 1);
+  const CommandResult three = run_stegnav("dataset compare " + shell_quote(real) + " " + shell_quote(real) +
+                                          " --scenes a --scenes b --scenes c");
+  CHECK(three.exit_code == 1);
+  CHECK(three.stderr_text.find("--scenes: at most two") != std::string::npos);
 }
 
 TEST_CASE("dataset cli: a bad path is one clear error", "[cli]") {
