@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stegnav/core/error.hpp"
+#include "stegnav/core/strings.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/split_layout.hpp"
 #include "stegnav/dataset/text_file.hpp"
@@ -19,13 +20,6 @@ double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const size_t n = values.size();
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-size_t word_count(const std::string& text) {
-  std::istringstream in(text);
-  size_t words = 0;
-  for (std::string word; in >> word;) ++words;
-  return words;
 }
 
 // Per-episode subtask counts into min, median and max.

@@ -13,12 +13,14 @@ namespace {
 
 double uniform(std::mt19937_64* rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(*rng); }
 
-// A random camera position above the island within the distance band, or
-// nullopt when the drawn point is not on the island.
+// A camera position above the island on one of the rings around the object,
+// or nullopt when the navmesh does not lie right under the drawn point.
 std::optional<Vec3f> draw_position(const GenerationScene& scene, sim::NavMeshQuery* navmesh, const Vec3f& centre,
                                    const ImageGoalConfig& config, std::mt19937_64* rng) {
-  const double angle = uniform(rng, -kPi, kPi);
-  const double distance = uniform(rng, config.min_distance_m, config.max_distance_m);
+  const int k = std::uniform_int_distribution<int>(0, std::max(1, config.ring_directions) - 1)(*rng);
+  const double angle = 2.0 * kPi * k / std::max(1, config.ring_directions);
+  const size_t ring = std::uniform_int_distribution<size_t>(0, config.ring_radii_m.size() - 1)(*rng);
+  const double distance = config.ring_radii_m[ring];
   const Vec3f p(centre.x() + static_cast<float>(distance * std::cos(angle)), centre.y(),
                 centre.z() + static_cast<float>(distance * std::sin(angle)));
   // the island's surface right under p, at most 2.5 m under the object centre
@@ -34,17 +36,23 @@ std::optional<Vec3f> draw_position(const GenerationScene& scene, sim::NavMeshQue
 
 Camera draw_camera(const Vec3f& position, const Vec3f& centre, const ImageGoalConfig& config, std::mt19937_64* rng) {
   Camera camera;
-  camera.intrinsics.hfov_deg = std::round(uniform(rng, config.min_hfov_deg, config.max_hfov_deg));
+  camera.intrinsics.hfov_deg = std::uniform_int_distribution<int>(config.min_hfov_deg, config.max_hfov_deg)(*rng);
   camera.pose.position_m = position;
-  const double jitter = config.yaw_jitter_share * camera.intrinsics.hfov_deg;
+  const double jitter = config.aim_jitter_deg;
   camera.pose.yaw_deg = wrap_deg(yaw_towards_deg(position, centre) + uniform(rng, -jitter, jitter));
-  camera.pose.pitch_deg = std::clamp(pitch_towards_deg(position, centre), -60.0, 60.0);
+  camera.pose.pitch_deg = std::clamp(pitch_towards_deg(position, centre) + uniform(rng, -jitter, jitter), -80.0, 80.0);
   return camera;
 }
 
-bool qualifies(const ObjectView& view, const ImageGoalConfig& config) {
-  return view.box_in_frame && view.visible_fraction() >= config.min_object_coverage &&
-         view.frame_coverage() >= config.min_frame_coverage;
+// The box's surface area (in square metres): GOAT-Bench's size for the keep line.
+double surface_area_m2(const Box3f& box) {
+  const Vec3f s = box.size_m();
+  return 2.0 * (static_cast<double>(s.x()) * s.y() + static_cast<double>(s.x()) * s.z() + static_cast<double>(s.y()) * s.z());
+}
+
+bool qualifies(const ObjectView& view, const Box3f& box, const ImageGoalConfig& config) {
+  const double min_frame = config.frame_coverage_at_zero + config.frame_coverage_per_m2 * surface_area_m2(box);
+  return view.box_in_frame && view.visible_fraction() > config.min_object_coverage && view.frame_coverage() > min_frame;
 }
 
 ImageGoal render_goal(const Camera& camera, const ObjectView& view, const std::string& file, const ImageSink& sink,
@@ -89,11 +97,11 @@ std::vector<ImageGoal> make_image_goals(const GenerationScene& scene, const Scen
     Camera camera = draw_camera(*position, centre, config, rng);
     // a cheap preview first, then the full image
     camera.intrinsics.width_px = camera.intrinsics.height_px = config.preview_px;
-    if (!qualifies(object.measure(camera), config)) continue;
+    if (!qualifies(object.measure(camera), object.box(), config)) continue;
     camera.intrinsics.width_px = config.width_px;
     camera.intrinsics.height_px = config.height_px;
     const ObjectView view = object.measure(camera);
-    if (!qualifies(view, config)) continue;
+    if (!qualifies(view, object.box(), config)) continue;
     if (goals.empty()) {
       std::error_code error;
       std::filesystem::create_directories(std::filesystem::path(sink.content_dir) / sink.relative_dir, error);

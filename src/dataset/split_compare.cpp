@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stegnav/core/error.hpp"
+#include "stegnav/core/strings.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/split_layout.hpp"
 #include "stegnav/dataset/text_file.hpp"
@@ -58,13 +59,6 @@ bool says_any(const std::string& text, const char* const (&list)[N]) {
     }
   }
   return false;
-}
-
-size_t word_count(const std::string& text) {
-  std::istringstream in(text);
-  size_t words = 0;
-  for (std::string word; in >> word;) ++words;
-  return words;
 }
 
 // Heights into storeys: sorted, a new storey where the gap is kStoreyGap_m or more.

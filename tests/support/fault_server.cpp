@@ -191,6 +191,11 @@ struct FaultServer::Impl {
       // cut-off JSON fails the call: only where no retry of it would be lost
       if (fault == Fault::malformed && in_a_row > 0) fault = Fault::none;
       if (fault == Fault::none && reask && unit(draw ^ 0x5EA5C0DEull) < options.reask_garbled) fault = Fault::garbled;
+      // with every_kind_period, the first re-ask is garbled too (so a call falls back in every run)
+      if (fault == Fault::none && reask && options.every_kind_period > 0 && options.reask_garbled > 0.0 &&
+          counts.garbled_on_reask == 0) {
+        fault = Fault::garbled;
+      }
     }
     in_a_row = fault == Fault::none ? 0 : in_a_row + 1;
     sent.insert(fault);

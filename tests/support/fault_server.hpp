@@ -58,7 +58,8 @@ struct FaultServerOptions {
   int every_kind_period = 0;        // when > 0, every period-th request (arrival order) that is a
                                     // body's first attempt gets a kind of the mix not sent yet,
                                     // whatever the draw: every kind with a share shows in a run of
-                                    // period x kinds requests, whichever requests the agent makes
+                                    // period x kinds requests, whichever requests the agent makes;
+                                    // and (with reask_garbled > 0) the first re-ask is garbled
   std::string priors_dir;           // configs/priors of the source tree (reasoner.json, room_categories.json)
   std::uint64_t reasoner_seed = 1;  // the offline reasoner's seed
 };
