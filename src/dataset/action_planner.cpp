@@ -50,11 +50,12 @@ std::vector<Action> actions_to(const std::vector<State>& states, int last) {
 std::optional<std::vector<Action>> plan_actions(const sim::AgentBody& body, const std::vector<Vec3f>& goals_m,
                                                 const ActionPlanConfig& config) {
   sim::NavMeshQuery& navmesh = body.navmesh();
+  const sim::NavEnds goals = navmesh.snap_ends(goals_m);  // snapped once for every state
   // geodesic to the nearest goal, by position key; infinity when unreachable
   std::unordered_map<std::int64_t, double> geodesic;
   const auto distance_at = [&](const Vec3f& p) {
     const auto [it, fresh] = geodesic.try_emplace(position_key(p), 0.0);
-    if (fresh) it->second = navmesh.distance_to_nearest(p, goals_m).value_or(HUGE_VAL);
+    if (fresh) it->second = navmesh.distance_to_nearest(p, goals).value_or(HUGE_VAL);
     return it->second;
   };
   const double start_distance = distance_at(body.state().position_m);

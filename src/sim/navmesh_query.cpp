@@ -194,6 +194,45 @@ std::optional<double> NavMeshQuery::distance_to_nearest(const Vec3f& from_m, con
   return best;
 }
 
+NavEnds NavMeshQuery::snap_ends(const std::vector<Vec3f>& ends) {
+  NavEnds out;
+  out.points_m = ends;
+  for (const Vec3f& end : ends) {
+    Snap s;
+    const bool ok = snap(end, -1, &s);
+    out.refs.push_back(ok ? s.ref : 0);
+    out.snapped_m.push_back(ok ? s.point_m : end);
+    out.islands.push_back(ok ? s.island : -1);
+  }
+  return out;
+}
+
+std::optional<double> NavMeshQuery::distance_to_nearest(const Vec3f& from_m, const NavEnds& ends, size_t* nearest_index) {
+  Snap from;
+  if (!snap(from_m, -1, &from)) return std::nullopt;
+  // the ends on the start's island, nearest first (straight-line distance, a lower bound)
+  std::vector<std::pair<double, size_t>> order;
+  for (size_t i = 0; i < ends.points_m.size(); ++i) {
+    if (ends.refs[i] == 0 || ends.islands[i] != from.island) continue;
+    order.emplace_back((ends.points_m[i] - from_m).norm(), i);
+  }
+  std::sort(order.begin(), order.end());
+  std::optional<double> best;
+  for (const auto& [bound, i] : order) {
+    if (best && bound >= *best) break;
+    Snap to;
+    to.ref = ends.refs[i];
+    to.point_m = ends.snapped_m[i];
+    to.island = ends.islands[i];
+    const std::optional<double> d = path_between(from, from_m, to, ends.points_m[i], nullptr);
+    if (d && (!best || *d < *best)) {
+      best = d;
+      if (nearest_index != nullptr) *nearest_index = i;
+    }
+  }
+  return best;
+}
+
 std::vector<Vec3f> NavMeshQuery::shortest_path(const Vec3f& from_m, const Vec3f& to_m) {
   Snap from, to;
   std::vector<Vec3f> points;

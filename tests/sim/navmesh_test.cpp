@@ -185,6 +185,33 @@ TEST_CASE("navmesh: a step into a wall slides along it, or stops without sliding
   CHECK(free_step.position_m.y() == Approx(0.0f).margin(0.21));  // on the surface
 }
 
+TEST_CASE("navmesh: the nearest of many ends, snapped once or on every call, and ends that snap nowhere skipped",
+          "[sim][navmesh]") {
+  const auto navmesh = bake(two_storeys());
+  NavMeshQuery query(navmesh);
+  std::mt19937_64 random(7);
+  std::vector<Vec3f> ends;
+  for (int i = 0; i < 30; ++i) ends.push_back(*query.random_point(&random));
+  ends.push_back(Vec3f(100.0f, 0.0f, 100.0f));  // snaps nowhere
+  const NavEnds snapped = query.snap_ends(ends);
+  CHECK(snapped.refs.back() == 0);
+  CHECK(snapped.islands.back() == -1);
+  for (int i = 0; i < 50; ++i) {
+    const Vec3f from = *query.random_point(&random);
+    size_t a = 99, b = 99;
+    const std::optional<double> each_call = query.distance_to_nearest(from, ends, &a);
+    const std::optional<double> once = query.distance_to_nearest(from, snapped, &b);
+    REQUIRE(each_call.has_value() == once.has_value());
+    if (!each_call) continue;
+    CHECK(*once == Approx(*each_call).margin(1e-9));
+    CHECK(a == b);
+    // and it is the least of the single distances
+    double least = HUGE_VAL;
+    for (const Vec3f& end : ends) least = std::min(least, query.distance(from, end).value_or(HUGE_VAL));
+    CHECK(*once == Approx(least).margin(1e-6));
+  }
+}
+
 TEST_CASE("navmesh: a written .navmesh reads back with identical geodesics on 100 seeded pairs", "[sim][navmesh]") {
   const test::TempDir dir("stegnav-navmesh");
   NavMeshSettings settings;

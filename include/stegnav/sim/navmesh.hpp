@@ -149,6 +149,15 @@ struct NavStep {
   bool collided = false;             // moved less than asked (Habitat's rule)
 };
 
+// Ends snapped once, for many distance_to_nearest calls to the same ends (a
+// planner's goal view points): NavMeshQuery::snap_ends.
+struct NavEnds {
+  std::vector<Vec3f> points_m;        // as given
+  std::vector<std::uint32_t> refs;    // their polygons, 0 where an end snaps nowhere
+  std::vector<Vec3f> snapped_m;       // their snapped points
+  std::vector<int> islands;           // their islands, -1 where an end snaps nowhere
+};
+
 // Queries on one NavMesh; not thread-safe, one per thread. The NavMesh must
 // outlive it.
 class NavMeshQuery {
@@ -176,6 +185,10 @@ class NavMeshQuery {
   // are skipped, as habitat-sim >= 0.2.4 does); *nearest_index is its index.
   std::optional<double> distance_to_nearest(const Vec3f& from_m, const std::vector<Vec3f>& ends,
                                             size_t* nearest_index = nullptr);
+  // The same with the ends snapped beforehand (the same answer, without
+  // snapping the ends again on every call).
+  NavEnds snap_ends(const std::vector<Vec3f>& ends);
+  std::optional<double> distance_to_nearest(const Vec3f& from_m, const NavEnds& ends, size_t* nearest_index = nullptr);
   // The straight path's points, from the start to the end, empty when unreachable.
   std::vector<Vec3f> shortest_path(const Vec3f& from_m, const Vec3f& to_m);
 
