@@ -9,7 +9,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "navmesh_detour.hpp"
 #include "navmesh_polygons.hpp"
@@ -171,27 +170,7 @@ std::optional<double> NavMeshQuery::distance(const Vec3f& from_m, const Vec3f& t
 
 std::optional<double> NavMeshQuery::distance_to_nearest(const Vec3f& from_m, const std::vector<Vec3f>& ends,
                                                         size_t* nearest_index) {
-  Snap from;
-  if (!snap(from_m, -1, &from)) return std::nullopt;
-  // ends tried nearest first (straight-line distance, a lower bound), and
-  // none once the bound passes the best path found
-  std::vector<size_t> order(ends.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::vector<double> bound(ends.size());
-  for (size_t i = 0; i < ends.size(); ++i) bound[i] = (ends[i] - from_m).norm();
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return bound[a] < bound[b]; });
-  std::optional<double> best;
-  for (size_t i : order) {
-    if (best && bound[i] >= *best) break;
-    Snap to;
-    if (!snap(ends[i], -1, &to)) continue;
-    const std::optional<double> d = path_between(from, from_m, to, ends[i], nullptr);
-    if (d && (!best || *d < *best)) {
-      best = d;
-      if (nearest_index != nullptr) *nearest_index = i;
-    }
-  }
-  return best;
+  return distance_to_nearest(from_m, snap_ends(ends), nearest_index);
 }
 
 NavEnds NavMeshQuery::snap_ends(const std::vector<Vec3f>& ends) {
