@@ -36,8 +36,10 @@ options:
   --assets DIR         where fetch-assets.sh put the models (default: assets, in the current folder)
   --category-rules F   SH3D name -> category rules (default: configs/catalog_categories.json,
                        in the current folder)
-  --min-rooms A        fewest rooms a house (default 3)
-  --max-rooms B        most rooms a house (default 12)
+  --min-rooms A        fewest rooms a house, stair rooms not counted (default 6)
+  --max-rooms B        most rooms a house (default 20)
+  --storeys N          1, 2 or 3 storeys every house (default: drawn, 28 % one,
+                       50 % two, 22 % three, as HM3D's multi-level share)
   --split NAME         folder under scenes/ (default: val)
   --max-attempts K     layouts tried per house before giving up (default 20)
 )";
@@ -61,6 +63,7 @@ nlohmann::json scene_record(const scene::GeneratedHouse& h, const scene::Hm3dSce
           {"sub_seed", h.sub_seed},
           {"glb", paths.glb},
           {"rooms", h.layout.plan.rooms.size()},
+          {"storeys", h.layout.plan.storeys},
           {"objects", h.layout.objects.size()},
           {"dropped_items", h.layout.dropped_items},
           {"triangles", h.house.mesh.triangle_count()},
@@ -88,6 +91,12 @@ int run_gen_scenes(const Arguments& arguments) {
   config.category_rules = args.value("--category-rules").value_or(config.category_rules);
   config.plan.min_rooms = args.integer("--min-rooms", config.plan.min_rooms);
   config.plan.max_rooms = args.integer("--max-rooms", config.plan.max_rooms);
+  const int storeys = args.integer("--storeys", 0);  // 0: drawn
+  if (storeys != 0) {
+    if (storeys < 1 || storeys > 3) throw Error(cat("stegnav gen-scenes: --storeys = ", storeys, ": must be 1, 2 or 3"));
+    config.plan.storey_weights.assign(static_cast<size_t>(storeys), 0.0f);
+    config.plan.storey_weights.back() = 1.0f;
+  }
   config.max_attempts = args.integer("--max-attempts", config.max_attempts);
   const std::string split = args.value("--split").value_or("val");
   args.finish();

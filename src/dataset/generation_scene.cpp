@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -97,6 +98,19 @@ std::vector<std::string> GenerationScene::goal_categories() const {
   std::set<std::string> categories;
   for (const SceneGoal& goal : goals_) categories.insert(goal.object->category);
   return {categories.begin(), categories.end()};
+}
+
+int GenerationScene::storey_at(float y_m) const {
+  if (info_.storeys < 2 || !(info_.storey_height_m > 0.0)) return 0;
+  const int k = static_cast<int>(std::floor((y_m + 0.5) / info_.storey_height_m));
+  return std::clamp(k, 0, info_.storeys - 1);
+}
+
+int GenerationScene::storey_of(const SceneGoal& goal) const {
+  for (const scene::RoomInfo& room : info_.rooms) {
+    if (room.region_id == goal.object->region_id) return room.storey;
+  }
+  return storey_at(goal.object->bounds_m.min_m.y());
 }
 
 const SceneGoal* GenerationScene::goal_of_object(std::uint32_t id) const {

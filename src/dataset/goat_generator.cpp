@@ -12,6 +12,9 @@
 namespace stegnav::dataset {
 namespace {
 
+// a start is within this of its storey's floor height
+constexpr float kStartFloorBand_m = 0.3f;
+
 GoalInstance goal_instance(const SceneGoal& goal, GoatTargets* targets, std::mt19937_64* rng) {
   GoalInstance instance;
   instance.object_category = goal.object->category;
@@ -49,13 +52,15 @@ std::vector<Vec3f> first_goal_points(const GoatTargets& targets, const Subtask& 
   return points;
 }
 
-std::optional<AgentPose> draw_start(const GenerationScene& scene, const std::vector<Vec3f>& first_goal,
+std::optional<AgentPose> draw_start(const GenerationScene& scene, int storey, const std::vector<Vec3f>& first_goal,
                                     const GoatGeneratorConfig& config, sim::NavMeshQuery* navmesh,
                                     std::mt19937_64* rng) {
   for (int attempt = 0; attempt < config.start_tries; ++attempt) {
     const std::optional<Vec3f> drawn = navmesh->random_point(rng, scene.island());
     if (!drawn) continue;
     const Vec3f p = *drawn;
+    // on the episode's floor: not on its stairs, not on another storey
+    if (scene.storey_at(p.y()) != storey || std::abs(p.y() - scene.floor_y(storey)) > kStartFloorBand_m) continue;
     const std::optional<double> d0 = navmesh->distance_to_nearest(p, first_goal);
     if (!d0 || *d0 < config.min_start_distance_m) continue;
     const double yaw = std::uniform_real_distribution<double>(-180.0, 180.0)(*rng);
@@ -104,7 +109,7 @@ std::optional<GoatEpisode> draw_episode(GoatEpisode episode, const GenerationSce
     const std::vector<Vec3f> first_goal = first_goal_points(*targets, episode.tasks.front());
     const int starts = config.verify_with_oracle ? config.oracle_tries : 1;
     for (int s = 0; s < starts; ++s) {
-      const std::optional<AgentPose> start = draw_start(scene, first_goal, config, geodesic, rng);
+      const std::optional<AgentPose> start = draw_start(scene, planner->storey(), first_goal, config, geodesic, rng);
       if (!start) break;
       episode.start = *start;
       if (!config.verify_with_oracle || oracle_solves(scene, episode, config, targets, geodesic, rng, report)) {

@@ -8,6 +8,7 @@ namespace stegnav::dataset {
 int uniform_int(std::mt19937_64* rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(*rng); }
 
 std::vector<Subtask> EpisodePlanner::plan() {
+  storey_ = draw_storey();
   const std::vector<std::string> pool = draw_pool();
   described_.clear();
   shown_.clear();
@@ -24,8 +25,29 @@ void EpisodePlanner::commit() {
   total_ = pending_total_;
 }
 
+int EpisodePlanner::draw_storey() {
+  const GenerationScene& scene = targets_.scene();
+  if (scene.storeys() < 2) return 0;
+  std::vector<double> goals(static_cast<size_t>(scene.storeys()), 0.0);
+  for (const std::string& category : targets_.categories()) {
+    for (const SceneGoal* goal : targets_.goals_of(category)) goals[static_cast<size_t>(scene.storey_of(*goal))] += 1.0;
+  }
+  return static_cast<int>(std::discrete_distribution<size_t>(goals.begin(), goals.end())(*rng_));
+}
+
+std::vector<const SceneGoal*> EpisodePlanner::storey_goals(const std::string& category) const {
+  std::vector<const SceneGoal*> goals;
+  for (const SceneGoal* goal : targets_.goals_of(category)) {
+    if (targets_.scene().storey_of(*goal) == storey_) goals.push_back(goal);
+  }
+  return goals;
+}
+
 std::vector<std::string> EpisodePlanner::draw_pool() {
-  std::vector<std::string> categories = targets_.categories();
+  std::vector<std::string> categories;
+  for (const std::string& category : targets_.categories()) {
+    if (!storey_goals(category).empty()) categories.push_back(category);
+  }
   std::shuffle(categories.begin(), categories.end(), *rng_);
   const int k =
       std::min(uniform_int(rng_, config_.min_targets, config_.max_targets), static_cast<int>(categories.size()));
@@ -74,7 +96,7 @@ Subtask EpisodePlanner::subtask(const std::string& category) {
 const SceneGoal* EpisodePlanner::featured_description(const std::string& category) {
   if (described_.count(category)) return described_[category];
   std::vector<const SceneGoal*> options;
-  for (const SceneGoal* goal : targets_.goals_of(category)) {
+  for (const SceneGoal* goal : storey_goals(category)) {
     if (!targets_.description(*goal).empty()) options.push_back(goal);
   }
   return described_[category] = options.empty() ? nullptr : pick(options, rng_);
@@ -83,7 +105,7 @@ const SceneGoal* EpisodePlanner::featured_description(const std::string& categor
 const SceneGoal* EpisodePlanner::featured_image(const std::string& category) {
   if (shown_.count(category)) return shown_[category];
   // the described instance first, then the others in random order
-  std::vector<const SceneGoal*> options = targets_.goals_of(category);
+  std::vector<const SceneGoal*> options = storey_goals(category);
   std::shuffle(options.begin(), options.end(), *rng_);
   const SceneGoal* described = featured_description(category);
   if (described != nullptr) {

@@ -24,11 +24,16 @@ class EpisodePlanner {
   EpisodePlanner(GoatTargets* targets, const GoatGeneratorConfig& config, std::mt19937_64* rng)
       : targets_(*targets), config_(config), rng_(rng) {}
 
-  // One episode's subtasks; the file's modality counts change on commit().
+  // One episode's subtasks, all on one storey (drawn by its goal count);
+  // the file's modality counts change on commit().
   std::vector<Subtask> plan();
   void commit();
+  int storey() const { return storey_; }  // the last plan's
 
  private:
+  int draw_storey();
+  // The category's goals on the episode's storey.
+  std::vector<const SceneGoal*> storey_goals(const std::string& category) const;
   std::vector<std::string> draw_pool();
   // The share's weight, nudged up when the file has too few of the modality so far.
   double weight(Modality m) const;
@@ -45,6 +50,7 @@ class EpisodePlanner {
   std::map<Modality, size_t> count_, pending_;  // committed episodes; with the one being planned
   size_t total_ = 0, pending_total_ = 0;
   std::map<std::string, const SceneGoal*> described_, shown_;  // this episode's featured instances
+  int storey_ = 0;
 };
 
 }  // namespace stegnav::dataset

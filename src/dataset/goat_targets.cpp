@@ -3,6 +3,16 @@
 #include <chrono>
 
 namespace stegnav::dataset {
+namespace {
+
+// FNV-1a of the scene name, mixed with the object id.
+std::uint64_t description_seed(const std::string& scene, std::uint32_t id) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : scene) h = (h ^ c) * 1099511628211ull;
+  return (h ^ id) * 1099511628211ull;
+}
+
+}  // namespace
 
 GoatTargets::GoatTargets(const GenerationScene& scene, const ImageGoalConfig& images, ImageSink sink)
     : scene_(scene), config_(images), sink_(std::move(sink)) {
@@ -11,9 +21,14 @@ GoatTargets::GoatTargets(const GenerationScene& scene, const ImageGoalConfig& im
   renderer_ = sim::make_renderer(sim::RendererKind::embree, scene.caster(), render);
   categories_ = scene.goal_categories();
   for (const std::string& category : categories_) by_category_[category] = scene.goals_of(category);
+  const float eye_height = static_cast<float>(scene.config().views.camera_height_m);
   for (const SceneGoal& goal : scene.goals()) {
-    const std::optional<DescriptionFacts> facts = describe(scene.info(), *goal.object);
-    descriptions_[&goal] = facts ? description_text(*facts) : "";
+    // each goal's words drawn from its own seed, so that they do not depend
+    // on which other goals the scene has
+    std::mt19937_64 words(description_seed(scene.name(), goal.object->id));
+    const Vec3f eye = goal.view_points.front().agent_state.position_m + Vec3f(0.0f, eye_height, 0.0f);
+    const std::optional<DescriptionFacts> facts = describe(scene.info(), *goal.object, eye, &words);
+    descriptions_[&goal] = facts ? description_text(*facts, &words) : "";
   }
 }
 

@@ -36,7 +36,7 @@ std::map<long, std::pair<float, std::vector<Interval>>> edges_by_line(const std:
 
 int room_beside(const FloorPlan& plan, bool along_x, float line, float along, float side) {
   const Vec2f p = along_x ? Vec2f(along, line + side) : Vec2f(line + side, along);
-  return room_at(plan, p);
+  return room_at(plan, p, plan.rooms.front().storey);
 }
 
 bool in_door(const FloorPlan& plan, bool along_x, float line, float along) {
@@ -84,7 +84,7 @@ void add_line_walls(const FloorPlan& plan, bool along_x, float line, const std::
         continue;
       }
     }
-    out->push_back(WallSegment{from, to, room_a, room_b});
+    out->push_back(WallSegment{from, to, room_a, room_b, plan.rooms.front().storey});
   }
 }
 

@@ -17,7 +17,7 @@ struct SharedEdge {
 std::vector<SharedEdge> shared_edges(const std::vector<Room>& rooms, float min_length_m);
 
 // Every room edge as wall segments, each stretch once, cut around the doors,
-// with the rooms on either side.
+// with the rooms on either side. All of the plan's rooms are on one storey.
 std::vector<WallSegment> wall_segments(const FloorPlan& plan);
 
 }  // namespace stegnav::scene

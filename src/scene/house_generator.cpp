@@ -8,6 +8,7 @@
 #include "stegnav/core/data_paths.hpp"
 #include "stegnav/core/error.hpp"
 #include "stegnav/core/log.hpp"
+#include "stegnav/scene/furnish_house.hpp"
 
 namespace stegnav::scene {
 namespace {
@@ -70,16 +71,17 @@ GeneratedHouse generate_house(std::uint64_t seed, const GeneratorConfig& config,
     const std::uint64_t sub_seed = seed * 1000 + static_cast<std::uint64_t>(k);
     ++out.attempts;
     std::mt19937_64 rng(sub_seed);
+    const HouseMeshConfig mesh_config = config.mesh_config(sub_seed);
     FloorPlan plan;
     try {
-      plan = make_floor_plan(config.plan, &rng);
+      const int storeys = draw_storeys(config.plan, &rng);
+      plan = make_house_plan(config.plan, storeys, mesh_config.wall_height_m + mesh_config.floor_thickness_m, &rng);
     } catch (const Error& e) {
       ++out.failures_by_reason["floor_plan"];
       out.failure_details.push_back(cat("attempt ", k, ": ", e.what()));
       continue;
     }
-    HouseLayout layout = furnish(plan, catalog, config.furnish, &rng);
-    const HouseMeshConfig mesh_config = config.mesh_config(sub_seed);
+    HouseLayout layout = furnish_house(plan, catalog, config.furnish, &rng);
     HouseMesh house = build_house_mesh(layout, catalog, mesh_config);
     HouseValidation validation = validate_house(out.name, layout, house, mesh_config, config.validation);
     if (!validation.ok()) {

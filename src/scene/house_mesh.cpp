@@ -7,11 +7,14 @@
 #include "house_mesh_builder.hpp"
 #include "house_paint.hpp"
 #include "stegnav/core/error.hpp"
+#include "stegnav/scene/stairs.hpp"
 
 namespace stegnav::scene {
 namespace {
 
 const Paint kOutsideWall{"wall exterior", Vec3f(0.78f, 0.76f, 0.72f)};
+const Paint kStairPaint{"stair wood", Vec3f(0.55f, 0.38f, 0.24f)};
+const Paint kRailingPaint{"railing", Vec3f(0.25f, 0.22f, 0.2f)};
 
 // Hands out instance ids in order and records their annotations.
 class InstanceTable {
@@ -29,9 +32,9 @@ class InstanceTable {
 
 // The room on the -x/-z side (first) and on the +x/+z side (second) of a
 // wall line through p, -1 for outside.
-std::pair<int, int> rooms_beside(const FloorPlan& plan, const Vec2f& p_xz, bool along_x) {
+std::pair<int, int> rooms_beside(const FloorPlan& plan, const Vec2f& p_xz, bool along_x, int storey) {
   const Vec2f across = along_x ? Vec2f(0.0f, 0.05f) : Vec2f(0.05f, 0.0f);
-  return {room_at(plan, p_xz - across), room_at(plan, p_xz + across)};
+  return {room_at(plan, p_xz - across, storey), room_at(plan, p_xz + across, storey)};
 }
 
 class HouseAssembler {
@@ -43,6 +46,7 @@ class HouseAssembler {
     for (const Room& room : plan_.rooms) add_room(room);
     const std::vector<StructureBox> boxes = structure_boxes(plan_, config_);
     for (const StructureBox& box : boxes) add_structure(box);
+    add_stairs();
     for (size_t i = 0; i < layout_.objects.size(); ++i) add_object(layout_.objects[i], i);
     out_.mesh = builder_.take_mesh();
     out_.triangle_instance = builder_.take_instances();
@@ -57,20 +61,24 @@ class HouseAssembler {
     return wall_paint(plan_.rooms[region_id].type, config_.material_seed, region_id);
   }
 
-  // floor slab (top at y = 0) and a downward-facing ceiling over the interior
+  // floor slab (top at the storey's floor) and a downward-facing ceiling
+  // over the interior; a stair room keeps them only where stairs.hpp says
   void add_room(const Room& room) {
-    const Rect2& r = room.rect;
+    const bool stairs = room.type == RoomType::stairs;
+    const Rect2 r = stairs ? stair_room_floor(plan_, room.storey) : room.rect;
+    const float floor_y = plan_.floor_y(room.storey);
     const std::uint32_t floor_id = ids_.add("floor", room.region_id);
     const std::uint32_t floor = material(floor_paint(room.type, config_.material_seed, room.region_id));
     Box3f slab;
-    slab.min_m = Vec3f(r.x0, -config_.floor_thickness_m, r.z0);
-    slab.max_m = Vec3f(r.x1, 0.0f, r.z1);
+    slab.min_m = Vec3f(r.x0, floor_y - config_.floor_thickness_m, r.z0);
+    slab.max_m = Vec3f(r.x1, floor_y, r.z1);
     builder_.box(slab, {floor, floor, floor, floor, floor, floor}, kAllFaces, floor_id);
     out_.room_floor_instance.push_back(floor_id);
 
     const std::uint32_t ceiling_id = ids_.add("ceiling", room.region_id);
-    const Rect2 in = r.inflated(-0.5f * config_.wall_thickness_m);
-    const float y = config_.wall_height_m;
+    const Rect2 in = stairs ? stair_room_ceiling(plan_, room.storey, config_.wall_thickness_m)
+                            : r.inflated(-0.5f * config_.wall_thickness_m);
+    const float y = floor_y + config_.wall_height_m;
     // counter-clockwise seen from below: the normal points down
     builder_.quad(Vec3f(in.x0, y, in.z0), Vec3f(in.x1, y, in.z0), Vec3f(in.x1, y, in.z1), Vec3f(in.x0, y, in.z1),
                   material(ceiling_paint()), ceiling_id);
@@ -90,7 +98,7 @@ class HouseAssembler {
     } else {
       const Door& door = plan_.doors[box.door];
       along_x = door.along_x;
-      sides = rooms_beside(plan_, door.center_xz, along_x);
+      sides = rooms_beside(plan_, door.center_xz, along_x, door.storey);
     }
     const int region = sides.first >= 0 ? sides.first : sides.second;
     const std::uint32_t id = ids_.add("wall", region);
@@ -104,6 +112,29 @@ class HouseAssembler {
     if (box.wall < 0) mask = kAllFaces & ~(along_x ? face_bit(neg_x) | face_bit(pos_x) : face_bit(neg_z) | face_bit(pos_z));
     builder_.box(box.box_m, faces, mask, id);
     out_.structure_instance.push_back(id);
+  }
+
+  // each storey's stair (steps and landing) one instance of its stair room,
+  // dividers as walls, railings as railings
+  void add_stairs() {
+    std::vector<std::uint32_t> stair_id(plan_.storeys, 0);
+    for (const StairPart& part : stair_parts(plan_, config_.wall_thickness_m)) {
+      const int region = plan_.stair_rooms.at(part.storey);
+      std::uint32_t id = 0;
+      Paint paint = kStairPaint;
+      if (part.kind == StairPart::Kind::stair) {
+        if (stair_id[part.storey] == 0) stair_id[part.storey] = ids_.add("stair", region);
+        id = stair_id[part.storey];
+      } else if (part.kind == StairPart::Kind::divider) {
+        id = ids_.add("wall", region);
+        paint = room_wall_paint(region);
+      } else {
+        id = ids_.add("railing", region);
+        paint = kRailingPaint;
+      }
+      const std::uint32_t m = material(paint);
+      builder_.box(part.box_m, {m, m, m, m, m, m}, kAllFaces, id);
+    }
   }
 
   void add_object(const PlacedObject& object, size_t index) {
@@ -134,6 +165,11 @@ std::uint32_t instance_color(std::uint32_t id) {
 
 HouseMesh build_house_mesh(const HouseLayout& layout, const FurnitureCatalog& catalog, const HouseMeshConfig& config) {
   config.validate();
+  const FloorPlan& plan = layout.plan;
+  if (plan.storeys > 1 && std::fabs(plan.storey_height_m - (config.wall_height_m + config.floor_thickness_m)) > 1e-4f) {
+    throw Error(cat("house mesh: the plan's storeys are ", plan.storey_height_m, " m apart, the walls and slabs ",
+                    config.wall_height_m + config.floor_thickness_m, " m"));
+  }
   return HouseAssembler(layout, catalog, config).build();
 }
 

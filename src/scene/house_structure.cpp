@@ -16,9 +16,9 @@ bool along_x(const WallSegment& wall) { return std::fabs(wall.from_xz.y() - wall
 
 // True when the wall line `line` (at constant z for along_x walls) has a door
 // opening whose edge is at `along`.
-bool at_door_edge(const FloorPlan& plan, bool wall_along_x, float line, float along) {
+bool at_door_edge(const FloorPlan& plan, int storey, bool wall_along_x, float line, float along) {
   for (const Door& door : plan.doors) {
-    if (door.along_x != wall_along_x) continue;
+    if (door.storey != storey || door.along_x != wall_along_x) continue;
     const float door_line = wall_along_x ? door.center_xz.y() : door.center_xz.x();
     const float door_along = wall_along_x ? door.center_xz.x() : door.center_xz.y();
     if (std::fabs(door_line - line) > kEps_m) continue;
@@ -31,7 +31,7 @@ bool at_door_edge(const FloorPlan& plan, bool wall_along_x, float line, float al
 bool continued(const FloorPlan& plan, size_t self, bool wall_along_x, float line, float along) {
   for (size_t w = 0; w < plan.walls.size(); ++w) {
     const WallSegment& other = plan.walls[w];
-    if (w == self || along_x(other) != wall_along_x) continue;
+    if (w == self || other.storey != plan.walls[self].storey || along_x(other) != wall_along_x) continue;
     const float other_line = wall_along_x ? other.from_xz.y() : other.from_xz.x();
     if (std::fabs(other_line - line) > kEps_m) continue;
     const float a = wall_along_x ? other.from_xz.x() : other.from_xz.y();
@@ -84,17 +84,22 @@ std::vector<StructureBox> structure_boxes(const FloorPlan& plan, const HouseMesh
     // close corners, but keep door openings their full width and do not
     // overlap a collinear neighbour
     auto extension = [&](float end) {
-      return at_door_edge(plan, ax, line, end) || continued(plan, w, ax, line, end) ? 0.0f : half - kCornerInset_m;
+      return at_door_edge(plan, wall.storey, ax, line, end) || continued(plan, w, ax, line, end) ? 0.0f
+                                                                                                 : half - kCornerInset_m;
     };
     const float lo = from - extension(from), hi = to + extension(to);
-    boxes.push_back(StructureBox{make_box(ax, line, lo, hi, half, 0.0f, config.wall_height_m), static_cast<int>(w), -1});
+    // above the ground, walls reach down through the slab to the walls below
+    const float y = plan.floor_y(wall.storey);
+    const float y0 = wall.storey > 0 ? y - config.floor_thickness_m : y;
+    boxes.push_back(StructureBox{make_box(ax, line, lo, hi, half, y0, y + config.wall_height_m), static_cast<int>(w), -1});
   }
   for (size_t d = 0; d < plan.doors.size(); ++d) {
     const Door& door = plan.doors[d];
     const float line = door.along_x ? door.center_xz.y() : door.center_xz.x();
     const float along = door.along_x ? door.center_xz.x() : door.center_xz.y();
+    const float y = plan.floor_y(door.storey);
     const Box3f box = make_box(door.along_x, line, along - 0.5f * door.width_m, along + 0.5f * door.width_m, half,
-                               config.door_height_m, config.wall_height_m);
+                               y + config.door_height_m, y + config.wall_height_m);
     boxes.push_back(StructureBox{box, -1, static_cast<int>(d)});
   }
   return boxes;

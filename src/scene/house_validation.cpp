@@ -69,8 +69,9 @@ void check_intersections(const HouseLayout& layout, const HouseMesh& house, cons
   }
 }
 
-// (c): every room has floor-level navmesh inside its walls and no pocket of
-// it (outside the object footprints) off the largest island.
+// (c): every room has navmesh at its storey's floor level inside its walls
+// and no pocket of it (outside the object footprints) off the largest
+// island: the stairs must join the storeys.
 void check_rooms(const HouseLayout& layout, const HouseMesh& house, const sim::NavMesh& navmesh,
                  const HouseMeshConfig& mesh_config, const HouseValidationConfig& config,
                  std::vector<HouseProblem>* problems) {
@@ -79,7 +80,10 @@ void check_rooms(const HouseLayout& layout, const HouseMesh& house, const sim::N
   auto under_object = [&](const Vec3f& p) {
     for (std::uint32_t id : house.object_instance) {
       const Box3f& b = bounds[id];
-      if (p.x() >= b.min_m.x() && p.x() <= b.max_m.x() && p.z() >= b.min_m.z() && p.z() <= b.max_m.z()) return true;
+      if (p.x() >= b.min_m.x() && p.x() <= b.max_m.x() && p.z() >= b.min_m.z() && p.z() <= b.max_m.z() &&
+          b.min_m.y() <= p.y() + 0.5f && b.max_m.y() >= p.y()) {
+        return true;  // in its footprint, on its storey
+      }
     }
     return false;
   };
@@ -89,9 +93,10 @@ void check_rooms(const HouseLayout& layout, const HouseMesh& house, const sim::N
   const sim::NavMeshRaster raster(navmesh, sim::NavLattice::covering(navmesh.bounds_m(), kRoomSampling_m));
   raster.for_each([&](int i, int j, const sim::NavSample& sample) {
     const Vec3f p = raster.position_m(i, j, sample);
-    if (std::abs(p.y()) > config.floor_level_m || under_object(p)) return;
+    const int storey = layout.plan.storey_at(p.y());
+    if (std::abs(p.y() - layout.plan.floor_y(storey)) > config.floor_level_m || under_object(p)) return;
     for (size_t r = 0; r < rooms.size(); ++r) {
-      if (!rooms[r].rect.contains(Vec2f(p.x(), p.z()), inset)) continue;
+      if (rooms[r].storey != storey || !rooms[r].rect.contains(Vec2f(p.x(), p.z()), inset)) continue;
       ++total[r];
       if (sample.island != 0) ++pockets[r][sample.island];
       break;

@@ -32,8 +32,10 @@ float gap_m(const Box3f& a, const Box3f& b) {
   return d.norm();
 }
 
-RoomInfo room_info(const Room& room, const HouseMesh& house) {
+RoomInfo room_info(const FloorPlan& plan, const Room& room, const HouseMesh& house) {
   RoomInfo info;
+  info.storey = room.storey;
+  info.floor_y_m = plan.floor_y(room.storey);
   info.region_id = room.region_id;
   info.type = to_string(room.type);
   const Rect2& r = room.rect;
@@ -62,7 +64,9 @@ ObjectRef resting_on(const HouseLayout& layout, const HouseMesh& house, const st
     if (!structure.empty()) return {house.structure_instance[best], "wall"};
   }
   int region = object.region_id;
-  if (region < 0) region = room_at(layout.plan, Vec2f(object.base_m.x(), object.base_m.z()));
+  if (region < 0) {
+    region = room_at(layout.plan, Vec2f(object.base_m.x(), object.base_m.z()), layout.plan.storey_at(object.base_m.y()));
+  }
   if (region < 0) return {0, "floor"};
   return {house.room_floor_instance.at(region), "floor"};
 }
@@ -104,9 +108,11 @@ SceneInfo make_scene_info(const std::string& scene_name, const HouseLayout& layo
   SceneInfo info;
   info.scene = scene_name;
   info.wall_height_m = config.wall_height_m;
-  for (const Room& room : layout.plan.rooms) info.rooms.push_back(room_info(room, house));
+  info.storeys = layout.plan.storeys;
+  info.storey_height_m = layout.plan.storey_height_m;
+  for (const Room& room : layout.plan.rooms) info.rooms.push_back(room_info(layout.plan, room, house));
   for (const Door& door : layout.plan.doors) {
-    info.doors.push_back(DoorInfo{door.room_a, door.room_b, door.center_xz, door.along_x, door.width_m});
+    info.doors.push_back(DoorInfo{door.room_a, door.room_b, door.center_xz, door.along_x, door.width_m, door.storey});
   }
   const std::vector<StructureBox> structure = structure_boxes(layout.plan, config);
   const std::vector<Box3f> bounds = instance_bounds(house);

@@ -23,12 +23,13 @@ json room_json(const RoomInfo& room) {
   json polygon = json::array();
   for (const Vec2f& p : room.polygon_xz) polygon.push_back(xz(p));
   return {{"region_id", room.region_id}, {"type", room.type}, {"polygon_xz", polygon},
-          {"area_m2", round4(room.area_m2)}, {"floor_id", room.floor_id}, {"ceiling_id", room.ceiling_id}};
+          {"area_m2", round4(room.area_m2)}, {"floor_id", room.floor_id}, {"ceiling_id", room.ceiling_id},
+          {"storey", room.storey},           {"floor_y_m", round4(room.floor_y_m)}};
 }
 
 json door_json(const DoorInfo& door) {
   return {{"room_a", door.room_a}, {"room_b", door.room_b}, {"center_xz", xz(door.center_xz)},
-          {"along_x", door.along_x}, {"width_m", round4(door.width_m)}};
+          {"along_x", door.along_x}, {"width_m", round4(door.width_m)}, {"storey", door.storey}};
 }
 
 json object_json(const ObjectInfo& o) {
@@ -127,7 +128,9 @@ json scene_info_to_json(const SceneInfo& info) {
   for (const RoomInfo& room : info.rooms) rooms.push_back(room_json(room));
   for (const DoorInfo& door : info.doors) doors.push_back(door_json(door));
   for (const ObjectInfo& object : info.objects) objects.push_back(object_json(object));
-  return {{"format", kSceneInfoFormat}, {"scene", info.scene}, {"wall_height_m", round4(info.wall_height_m)},
+  return {{"format", kSceneInfoFormat}, {"scene", info.scene},
+          {"wall_height_m", round4(info.wall_height_m)},
+          {"storeys", info.storeys},  {"storey_height_m", round4(info.storey_height_m)},
           {"rooms", rooms},           {"doors", doors},       {"objects", objects}};
 }
 
@@ -140,6 +143,9 @@ SceneInfo scene_info_from_json(const json& value, const std::string& source) {
   SceneInfo info;
   info.scene = top.get<std::string>("scene");
   info.wall_height_m = top.get<double>("wall_height_m");
+  info.storeys = top.get<int>("storeys");
+  info.storey_height_m = top.get<double>("storey_height_m");
+  if (info.storeys < 1) throw Error(cat(source, ": storeys = ", info.storeys, ": must be >= 1"));
   top.array("rooms", [&](Fields& f) {
     RoomInfo room;
     room.region_id = f.get<int>("region_id");
@@ -150,6 +156,8 @@ SceneInfo scene_info_from_json(const json& value, const std::string& source) {
     room.area_m2 = f.get<double>("area_m2");
     room.floor_id = f.get<std::uint32_t>("floor_id");
     room.ceiling_id = f.get<std::uint32_t>("ceiling_id");
+    room.storey = f.get<int>("storey");
+    room.floor_y_m = f.get<double>("floor_y_m");
     info.rooms.push_back(std::move(room));
   });
   top.array("doors", [&](Fields& f) {
@@ -159,6 +167,7 @@ SceneInfo scene_info_from_json(const json& value, const std::string& source) {
     door.center_xz = f.vec2("center_xz");
     door.along_x = f.get<bool>("along_x");
     door.width_m = f.get<double>("width_m");
+    door.storey = f.get<int>("storey");
     info.doors.push_back(door);
   });
   top.array("objects", [&](Fields& f) { info.objects.push_back(read_object(f)); });

@@ -21,7 +21,7 @@ size_t count_lines(const std::string& text) { return static_cast<size_t>(std::co
 TEST_CASE("gen-scenes cli: two houses in HM3D's layout, with progress and a summary", "[cli][house]") {
   const TempDir dir;
   const CommandResult result =
-      run_stegnav("gen-scenes --out " + shell_quote(dir.root()) + " --count 2 --seed 0 --min-rooms 3 --max-rooms 4");
+      run_stegnav("gen-scenes --out " + shell_quote(dir.root()) + " --count 2 --seed 0 --min-rooms 3 --max-rooms 4 --storeys 1");
   INFO(result.stderr_text);
   REQUIRE(result.exit_code == 0);
   CHECK(result.stderr_text.find("gen-scenes: 1/2 ") != std::string::npos);

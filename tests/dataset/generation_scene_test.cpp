@@ -89,7 +89,9 @@ TEST_CASE("generation scene: the island is the one the goals are reachable from,
     for (const Subtask& task : episode.tasks) CHECK(task.object_category == "chair");
   }
   const GoalInstance& instance = file.goals.at("room.glb_chair").front();
-  CHECK(instance.lang_desc == "the red chair in the kitchen");
+  // the only chair: its category says it (a colour or room only at GOAT-Bench's rates)
+  CHECK(instance.lang_desc.find("chair") != std::string::npos);
+  CHECK(instance.lang_desc.size() < 60);
 }
 
 TEST_CASE("object visibility: a low wall in front hides about half the object", "[dataset]") {

@@ -43,10 +43,10 @@ TEST_CASE("floor plans tile the footprint with rooms in range", "[floor_plan]") 
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const FloorPlan plan = plan_for(seed);
     INFO("seed " << seed);
-    CHECK(plan.rooms.size() >= 3);
-    CHECK(plan.rooms.size() <= 12);
+    CHECK(plan.rooms.size() >= 6);
+    CHECK(plan.rooms.size() <= 20);
     CHECK(plan.footprint.area() >= 40.0f * 0.97f);
-    CHECK(plan.footprint.area() <= 250.0f * 1.03f);
+    CHECK(plan.footprint.area() <= 400.0f * 1.03f);
     float area = 0;
     for (size_t i = 0; i < plan.rooms.size(); ++i) {
       area += plan.rooms[i].rect.area();

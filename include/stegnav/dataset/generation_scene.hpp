@@ -60,6 +60,12 @@ class GenerationScene {
   std::vector<const SceneGoal*> goals_of(const std::string& category) const;
   std::vector<std::string> goal_categories() const;  // sorted
   const SceneGoal* goal_of_object(std::uint32_t id) const;
+  // Storeys: the scene info's (1 for scenes without stairs); a point's storey
+  // is the one whose floor is nearest below it (clamped), a goal's is its room's.
+  int storeys() const { return info_.storeys; }
+  int storey_at(float y_m) const;
+  int storey_of(const SceneGoal& goal) const;
+  float floor_y(int storey) const { return static_cast<float>(storey * info_.storey_height_m); }
 
   double load_seconds() const { return load_seconds_; }         // mesh, scene info, navmesh
   double view_point_seconds() const { return view_seconds_; }   // island choice and IoU rendering

@@ -10,6 +10,11 @@
 //    (an instance with a unique description, one with image goals);
 //  - a description or image subtask names the category's featured instance
 //    of the episode (one a category), as GOAT-Bench repeats the same one;
+//  - an episode keeps to one storey, as GOAT-Bench's do: its storey is drawn
+//    by the storeys' goal counts, its categories have goals there, its
+//    featured instances are there, and its start is on that storey's floor
+//    (for an object subtask every instance of the category is a goal, as in
+//    GOAT-Bench, other storeys' included);
 //  - the start is a random point of the scene's island (uniform by area,
 //    NavMeshQuery::random_point) with a random yaw, at
 //    least min_start_distance_m (geodesic) from the first goal; every goal is

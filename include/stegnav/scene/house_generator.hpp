@@ -3,8 +3,9 @@
 // retrying a failing layout with the next sub-seed.
 //
 // Attempt k (0-based) of house `seed` draws everything from
-// std::mt19937_64(seed * 1000 + k): first the floor plan, then the
-// furniture. The first attempt that passes validate_house() is kept, so the
+// std::mt19937_64(seed * 1000 + k): first the storey count
+// (plan.storey_weights), then the floor plan (make_house_plan, storeys
+// wall_height_m + the slab apart), then the furniture (furnish_house). The first attempt that passes validate_house() is kept, so the
 // same seed, configuration and catalog always give the same house.
 #include <cstdint>
 #include <map>
@@ -21,7 +22,7 @@
 namespace stegnav::scene {
 
 struct GeneratorConfig {
-  FloorPlanConfig plan;                  // room count and footprint ranges
+  FloorPlanConfig plan;                  // storeys, room count and footprint ranges
   FurnishConfig furnish;                 // wall thickness, passages, door clearance
   float wall_height_m = 2.6f;            // walls and ceilings (in metres)
   int max_attempts = 20;                 // layouts tried per house before giving up, in [1, 1000]

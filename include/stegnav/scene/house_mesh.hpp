@@ -4,7 +4,10 @@
 //
 // Instances are numbered 1.. in this order: for each room (region order) its
 // floor slab then its ceiling; each WallSegment (plan order); each door's
-// lintel (door order); each PlacedObject (layout order). Every instance has a
+// lintel (door order); with several storeys the stair parts (stair_parts
+// order: per storey one "stair" instance for its steps and landing, its
+// divider a "wall"; the top storey's "railing"s); each PlacedObject (layout
+// order). Every instance has a
 // distinct, deterministic, non-black colour (instance_color) and the region id
 // of its room (a wall: the room on its first side, else the other).
 #include <cstdint>
@@ -20,7 +23,7 @@ struct HouseMeshConfig {
   float wall_height_m = 2.6f;       // walls and ceilings (in metres), above the door height
   float door_height_m = 2.1f;       // top of the door openings (in metres); a lintel fills above
   float wall_thickness_m = 0.1f;    // walls centred on the room edges (in metres); FurnishConfig's
-  float floor_thickness_m = 0.1f;   // floor slabs below y = 0 (in metres)
+  float floor_thickness_m = 0.1f;   // floor slabs below each storey's floor (in metres)
   std::uint64_t material_seed = 0;  // picks the floor and wall colours of each room
   // Throws stegnav::Error naming the bad field.
   void validate() const;
@@ -52,7 +55,8 @@ struct HouseMesh {
 // Every PlacedObject's model is catalog.model(*item) (the catalog the layout
 // was furnished from), turned by its yaw and set on its base. Throws
 // stegnav::Error when an object has no item or its model cannot be loaded
-// or is empty.
+// or is empty, or when a plan of several storeys is not wall_height_m +
+// floor_thickness_m from floor to floor.
 HouseMesh build_house_mesh(const HouseLayout& layout, const FurnitureCatalog& catalog,
                            const HouseMeshConfig& config);
 

@@ -3,11 +3,11 @@
 // its objects in words (the episode generator's language goals) and for
 // drawing maps. Lengths in metres, points in the world frame (y up).
 //
-//   { "format": "stegnav scene_info 1", "scene": "00000-abcdefgh",
-//     "wall_height_m": 2.6,
+//   { "format": "stegnav scene_info 2", "scene": "00000-abcdefgh",
+//     "wall_height_m": 2.6, "storeys": 2, "storey_height_m": 2.7,
 //     "rooms":   [ { "region_id", "type", "polygon_xz": [[x, z], ...], "area_m2",
-//                    "floor_id", "ceiling_id" } ],
-//     "doors":   [ { "room_a", "room_b", "center_xz": [x, z], "along_x", "width_m" } ],
+//                    "floor_id", "ceiling_id", "storey", "floor_y_m" } ],
+//     "doors":   [ { "room_a", "room_b", "center_xz": [x, z], "along_x", "width_m", "storey" } ],
 //     "objects": [ { "id", "category", "source", "item_id", "item_name",
 //                    "bbox_min": [x, y, z], "bbox_max": [x, y, z], "region_id",
 //                    "room_type", "color", "mount", "yaw_deg",
@@ -32,7 +32,7 @@
 
 namespace stegnav::scene {
 
-constexpr const char* kSceneInfoFormat = "stegnav scene_info 1";
+constexpr const char* kSceneInfoFormat = "stegnav scene_info 2";  // 2: storeys
 constexpr size_t kMaxNeighbours = 4;
 constexpr float kNextToGap_m = 1.0f;
 
@@ -43,6 +43,8 @@ struct RoomInfo {
   double area_m2 = 0.0;
   std::uint32_t floor_id = 0;       // instance ids of the room's floor and ceiling
   std::uint32_t ceiling_id = 0;
+  int storey = 0;                   // 0 = ground floor
+  double floor_y_m = 0.0;           // the storey's floor height
 };
 
 struct DoorInfo {
@@ -50,6 +52,7 @@ struct DoorInfo {
   Vec2f center_xz = Vec2f::Zero();
   bool along_x = true;           // the wall runs along x
   double width_m = 0.0;
+  int storey = 0;
 };
 
 struct ObjectRef {
@@ -77,6 +80,8 @@ struct ObjectInfo {
 struct SceneInfo {
   std::string scene;        // scene name, e.g. "00000-abcdefgh"
   double wall_height_m = 0.0;
+  int storeys = 1;
+  double storey_height_m = 0.0;  // floor to floor; 0 for one storey
   std::vector<RoomInfo> rooms;
   std::vector<DoorInfo> doors;
   std::vector<ObjectInfo> objects;  // in instance id order
