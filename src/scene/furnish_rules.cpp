@@ -96,6 +96,9 @@ const std::vector<FurnitureRule> kLaundryRoom = {
     {"towel", P::hang, 0.4f, 1, 1, nullptr, false},
 };
 
+// a stairwell holds its flights of stairs (house_stairs), nothing else
+const std::vector<FurnitureRule> kStairs = {};
+
 }  // namespace
 
 const std::vector<FurnitureRule>& furniture_rules(RoomType type) {
@@ -108,6 +111,7 @@ const std::vector<FurnitureRule>& furniture_rules(RoomType type) {
     case RoomType::office: return kOffice;
     case RoomType::hallway: return kHallway;
     case RoomType::laundry_room: return kLaundryRoom;
+    case RoomType::stairs: return kStairs;
   }
   return kHallway;
 }

@@ -22,9 +22,11 @@
 namespace stegnav::test {
 namespace {
 
+// One storey of `count` rooms.
 scene::GeneratorConfig rooms(int count) {
   scene::GeneratorConfig config;
   config.plan.min_rooms = config.plan.max_rooms = count;
+  config.plan.storey_weights = {1.0f};
   return config;
 }
 
@@ -154,7 +156,7 @@ TEST_CASE("house generator: a primitive scene loads and renders with consistent 
           seen_objects.insert(id);
         } else {
           const std::string& c = annotated->category;
-          CHECK((c == "floor" || c == "wall" || c == "ceiling"));
+          CHECK((c == "floor" || c == "wall" || c == "ceiling" || c == "stair" || c == "railing"));
         }
       }
     }
