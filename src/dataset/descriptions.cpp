@@ -83,11 +83,16 @@ std::string relation_phrase(const SpatialRelation& r, const std::string& target_
   if (r.relation == "on") return one_of({"on ", "on top of "}) + what;
   if (r.relation == "below") return one_of({"below ", "under "}) + what;
   if (r.relation == "above") return "above " + what;
-  if (r.relation == "left of") return one_of({"to the left of ", "on the left side of "}) + what;
-  if (r.relation == "right of") return one_of({"to the right of ", "on the right side of "}) + what;
-  if (r.relation == "in front of") return "in front of " + what;
-  if (r.relation == "behind") return "behind " + what;
-  if (r.relation == "next to") return one_of({"next to ", "beside "}) + what;
+  // a side or depth is said as such at GOAT-Bench's rate, else as nearness
+  const bool sided = r.relation == "left of" || r.relation == "right of" || r.relation == "in front of" ||
+                     r.relation == "behind";
+  if (!sided || chance(rng, kDirectionRate)) {
+    if (r.relation == "left of") return one_of({"to the left of ", "on the left side of "}) + what;
+    if (r.relation == "right of") return one_of({"to the right of ", "on the right side of "}) + what;
+    if (r.relation == "in front of") return "in front of " + what;
+    if (r.relation == "behind") return "behind " + what;
+  }
+  if (r.gap_m <= kNextToGap_m) return one_of({"next to ", "beside "}) + what;
   return one_of({"near ", "close to "}) + what;
 }
 
@@ -164,7 +169,9 @@ std::optional<DescriptionFacts> describe(const scene::SceneInfo& info, const sce
     DescriptionFacts more = facts;
     more.relations.push_back(r);
     const size_t after = rivals(info, target, more);
-    if (facts.relations.size() < guide || after < left) {
+    // GOAT-Bench's annotators seldom say what a thing stands on unless it tells
+    const bool guides = facts.relations.size() < guide && (r.relation != "on" || chance(rng, kOnRate));
+    if (guides || after < left) {
       facts = std::move(more);
       left = after;
     }

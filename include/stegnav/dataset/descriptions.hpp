@@ -47,6 +47,9 @@ constexpr float kNextToGap_m = 0.5f;
 constexpr size_t kMaxRelations = 3;
 constexpr double kColorRate = 0.10;  // descriptions with a colour word, real val_unseen
 constexpr double kRoomRate = 0.25;   // said without need (the needed ones bring it to ~31 %)
+constexpr double kOnRate = 0.25;     // the support said without need (real: "on" in ~11 %)
+constexpr double kDirectionRate = 0.4;  // a side or depth said as such, else as "next to"/"near"
+                                        // (real: left/right ~22-36 %, near/next to ~67 %)
 
 struct SpatialRelation {
   std::string relation;  // "on", "below", "above", "left of", "right of", "in front of", "behind", "next to", "near"
@@ -76,7 +79,9 @@ std::vector<std::uint32_t> matching_objects(const scene::SceneInfo& info, const 
 std::optional<DescriptionFacts> describe(const scene::SceneInfo& info, const scene::ObjectInfo& target,
                                          const Vec3f& eye_m, std::mt19937_64* rng);
 
-// The text, in one of several phrasings and orders drawn from rng
+// The text, in one of several phrasings and orders drawn from rng; a side
+// or depth relation is said as such with kDirectionRate, else by nearness
+// ("next to" within kNextToGap_m, "near" beyond), which is as true
 // ("nightstand located to the right of the lamp and below the bed.", "the
 // white pillow in the bedroom. it is on the bed, next to the nightstand.").
 // Categories are written with spaces.
