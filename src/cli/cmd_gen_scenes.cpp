@@ -54,6 +54,8 @@ struct Totals {
   size_t scenes = 0, rooms = 0, objects = 0, triangles = 0, dropped_items = 0;
   int attempts = 0;
   std::map<std::string, int> failures;
+  std::map<std::string, int> storeys;  // houses by storey count ("1", "2", "3")
+  nlohmann::json skipped = nlohmann::json::array();  // houses with no valid layout
 };
 
 nlohmann::json scene_record(const scene::GeneratedHouse& h, const scene::Hm3dScenePaths& paths, double seconds,
@@ -117,7 +119,15 @@ int run_gen_scenes(const Arguments& arguments) {
   for (int k = 0; k < count; ++k) {
     const auto scene_start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();
-    const scene::GeneratedHouse house = scene::generate_house(first_seed + k, config, catalog);
+    scene::GeneratedHouse house;
+    try {
+      house = scene::generate_house(first_seed + k, config, catalog);
+    } catch (const Error& e) {
+      // a house no layout of which validates is skipped, counted, and the run goes on
+      std::fprintf(stderr, "warning: gen-scenes: %d/%d skipped: %s\n", k + 1, count, e.what());
+      totals.skipped.push_back({{"seed", first_seed + k}, {"scene", scene::scene_name(first_seed + k)}, {"error", e.what()}});
+      continue;
+    }
     const scene::Hm3dScenePaths paths = scene::write_hm3d_scene(out_dir, split, house.name, house.house, house.info);
     const auto now = std::chrono::steady_clock::now();
     const double scene_s = std::chrono::duration<double>(now - scene_start).count();
@@ -129,15 +139,16 @@ int run_gen_scenes(const Arguments& arguments) {
     totals.triangles += house.house.mesh.triangle_count();
     totals.dropped_items += house.layout.dropped_items;
     totals.attempts += house.attempts;
+    ++totals.storeys[std::to_string(house.layout.plan.storeys)];
     for (const auto& [reason, n] : house.failures_by_reason) totals.failures[reason] += n;
     const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     records.push_back(scene_record(house, paths, scene_s, cpu_s));
 
-    const double rate = totals.scenes / elapsed_s;
-    std::fprintf(stderr, "gen-scenes: %zu/%d %s (%zu rooms, %zu objects, %d attempt%s, %.2f s), %.2f scenes/s, ETA %s\n",
-                 totals.scenes, count, house.name.c_str(), house.layout.plan.rooms.size(),
+    const double rate = (k + 1) / elapsed_s;
+    std::fprintf(stderr, "gen-scenes: %d/%d %s (%zu rooms, %zu objects, %d attempt%s, %.2f s), %.2f scenes/s, ETA %s\n",
+                 k + 1, count, house.name.c_str(), house.layout.plan.rooms.size(),
                  house.layout.objects.size(), house.attempts, house.attempts == 1 ? "" : "s", scene_s, rate,
-                 format_seconds((count - static_cast<int>(totals.scenes)) / rate).c_str());
+                 format_seconds((count - k - 1) / rate).c_str());
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -147,6 +158,8 @@ int run_gen_scenes(const Arguments& arguments) {
       {"first_seed", first_seed},
       {"split", split},
       {"scenes", totals.scenes},
+      {"skipped", totals.skipped},
+      {"storeys", totals.storeys},
       {"rooms", totals.rooms},
       {"objects", totals.objects},
       {"triangles", totals.triangles},
@@ -159,10 +172,15 @@ int run_gen_scenes(const Arguments& arguments) {
   };
   const std::string summary_path = cat(out_dir, "/scenes/", split, "/generation.json");
   write_json_file(summary_path, summary);
+  if (totals.scenes == 0) {
+    throw Error(cat("stegnav gen-scenes: every one of the ", count, " houses was skipped (no valid layout in ",
+                    config.max_attempts, " attempts; see ", summary_path, ")"));
+  }
   std::printf("generated %zu scenes in %s/scenes/%s: %zu rooms, %zu objects, %zu triangles, %d attempts "
-              "(%d retried), %zu models failed to load, %.1f s\n",
+              "(%d retried), %zu skipped, %zu models failed to load, %.1f s\n",
               totals.scenes, out_dir.c_str(), split.c_str(), totals.rooms, totals.objects, totals.triangles,
-              totals.attempts, totals.attempts - static_cast<int>(totals.scenes), models.failed.size(), total_s);
+              totals.attempts, totals.attempts - static_cast<int>(totals.scenes), totals.skipped.size(),
+              models.failed.size(), total_s);
   return 0;
 }
 

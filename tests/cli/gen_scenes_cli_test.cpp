@@ -92,6 +92,9 @@ TEST_CASE("gen-scenes cli: bad options are one line naming the option", "[cli][h
   const CommandResult bad_rooms = run_stegnav("gen-scenes" + out + " --count 1 --seed 1 --min-rooms 5 --max-rooms 4");
   CHECK(bad_rooms.exit_code == 1);
   CHECK(bad_rooms.stderr_text.find("rooms = [5, 4]") != std::string::npos);
+  const CommandResult bad_storeys = run_stegnav("gen-scenes" + out + " --count 1 --seed 1 --storeys 4");
+  CHECK(bad_storeys.exit_code == 1);
+  CHECK(bad_storeys.stderr_text.find("--storeys = 4: must be 1, 2 or 3") != std::string::npos);
   const CommandResult help = run_stegnav("gen-scenes --help");
   CHECK(help.exit_code == 0);
   CHECK(help.stdout_text.find("usage: stegnav gen-scenes") == 0);
@@ -99,6 +102,29 @@ TEST_CASE("gen-scenes cli: bad options are one line naming the option", "[cli][h
   const CommandResult no_scene = run_stegnav("scene-sheet " + shell_quote(dir.root()) + " --out " + shell_quote(dir.path("a.png")));
   CHECK(no_scene.exit_code == 1);
   CHECK(no_scene.stderr_text.find("expected one <name>.scene_info.json") != std::string::npos);
+}
+
+TEST_CASE("gen-scenes cli: a house with no valid layout is skipped, counted, and the run goes on", "[cli][house]") {
+  const TempDir dir;
+  // one attempt a house: some of these seeds need more
+  const CommandResult result =
+      run_stegnav("gen-scenes --out " + shell_quote(dir.root()) + " --count 6 --seed 5 --max-attempts 1");
+  INFO(result.stderr_text);
+  REQUIRE(result.exit_code == 0);
+  const nlohmann::json summary = read_json_file(dir.path("scenes/val/generation.json"));
+  const size_t skipped = summary.at("skipped").size();
+  CHECK(skipped >= 1);
+  CHECK(summary.at("scenes").get<size_t>() + skipped == 6);
+  CHECK(summary.at("per_scene").size() == summary.at("scenes").get<size_t>());
+  for (const nlohmann::json& s : summary.at("skipped")) {
+    CHECK(s.at("error").get<std::string>().find("no valid layout in 1 attempts") != std::string::npos);
+    CHECK(result.stderr_text.find("skipped: house " + std::to_string(s.at("seed").get<int>())) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir.path("scenes/val/" + s.at("scene").get<std::string>())));
+  }
+  CHECK(result.stdout_text.find(std::to_string(skipped) + " skipped") != std::string::npos);
+  int storeys = 0;
+  for (const auto& [count, houses] : summary.at("storeys").items()) storeys += houses.get<int>();
+  CHECK(storeys == summary.at("scenes").get<int>());
 }
 
 }  // namespace stegnav::test
