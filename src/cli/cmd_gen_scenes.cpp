@@ -1,5 +1,6 @@
 // stegnav gen-scenes: procedural furnished houses written in HM3D's layout.
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <ctime>
 #include <cstdio>
@@ -36,7 +37,7 @@ options:
   --assets DIR         where fetch-assets.sh put the models (default: assets, in the current folder)
   --category-rules F   SH3D name -> category rules (default: configs/catalog_categories.json,
                        in the current folder)
-  --min-rooms A        fewest rooms a house, stair rooms not counted (default 6)
+  --min-rooms A        fewest rooms a house, stair rooms not counted (default 8)
   --max-rooms B        most rooms a house (default 20)
   --storeys N          1, 2 or 3 storeys every house (default: drawn, 28 % one,
                        50 % two, 22 % three, as HM3D's multi-level share)
@@ -51,7 +52,7 @@ std::string format_seconds(double s) {
 }
 
 struct Totals {
-  size_t scenes = 0, rooms = 0, objects = 0, triangles = 0, dropped_items = 0;
+  size_t scenes = 0, rooms = 0, objects = 0, triangles = 0, dropped_items = 0, primitive_fallbacks = 0, retyped_rooms = 0, unseen_removed = 0;
   int attempts = 0;
   std::map<std::string, int> failures;
   std::map<std::string, int> storeys;  // houses by storey count ("1", "2", "3")
@@ -68,6 +69,9 @@ nlohmann::json scene_record(const scene::GeneratedHouse& h, const scene::Hm3dSce
           {"storeys", h.layout.plan.storeys},
           {"objects", h.layout.objects.size()},
           {"dropped_items", h.layout.dropped_items},
+          {"primitive_fallbacks", scene::count_primitive_fallbacks(h.layout)},
+          {"retyped_rooms", h.layout.retyped_rooms},
+          {"unseen_removed", h.unseen_removed},
           {"triangles", h.house.mesh.triangle_count()},
           {"attempts", h.attempts},
           {"failures_by_reason", h.failures_by_reason},
@@ -138,6 +142,9 @@ int run_gen_scenes(const Arguments& arguments) {
     totals.objects += house.layout.objects.size();
     totals.triangles += house.house.mesh.triangle_count();
     totals.dropped_items += house.layout.dropped_items;
+    totals.primitive_fallbacks += static_cast<size_t>(scene::count_primitive_fallbacks(house.layout));
+    totals.retyped_rooms += static_cast<size_t>(house.layout.retyped_rooms);
+    totals.unseen_removed += static_cast<size_t>(house.unseen_removed);
     totals.attempts += house.attempts;
     ++totals.storeys[std::to_string(house.layout.plan.storeys)];
     for (const auto& [reason, n] : house.failures_by_reason) totals.failures[reason] += n;
@@ -166,11 +173,15 @@ int run_gen_scenes(const Arguments& arguments) {
       {"attempts", totals.attempts},
       {"failures_by_reason", totals.failures},
       {"dropped_items", totals.dropped_items},
+      {"primitive_fallbacks", totals.primitive_fallbacks},
+      {"retyped_rooms", totals.retyped_rooms},
+      {"unseen_removed", totals.unseen_removed},
       {"models_failed", models.failed},
       {"seconds", std::round(total_s * 1000.0) / 1000.0},
       {"per_scene", records},
   };
   const std::string summary_path = cat(out_dir, "/scenes/", split, "/generation.json");
+  std::filesystem::create_directories(std::filesystem::path(summary_path).parent_path());
   write_json_file(summary_path, summary);
   if (totals.scenes == 0) {
     throw Error(cat("stegnav gen-scenes: every one of the ", count, " houses was skipped (no valid layout in ",

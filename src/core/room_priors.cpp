@@ -1,4 +1,6 @@
 #include "stegnav/core/room_priors.hpp"
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 namespace stegnav {
@@ -6,7 +8,13 @@ namespace stegnav {
 double RoomPriors::weight(const std::string& room_type, const std::string& category) const {
   const auto type = weights.find(room_type);
   if (type == weights.end()) return 0.0;
-  const auto entry = type->second.find(category);
+  auto entry = type->second.find(category);
+  if (entry == type->second.end()) {
+    // categories are HM3D's raw names ("coffee table"), the file may spell them coffee_table
+    std::string spelled = category;
+    std::replace(spelled.begin(), spelled.end(), ' ', '_');
+    entry = type->second.find(spelled);
+  }
   return entry == type->second.end() ? 0.0 : entry->second;
 }
 

@@ -4,6 +4,7 @@
 
 #include "stegnav/core/error.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"
+#include "stegnav/scene/category_names.hpp"
 
 namespace stegnav::dataset {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 std::vector<std::string> present_categories(const GenerationScene& scene) {
   std::vector<std::string> present;
   for (const char* category : kObjectNavCategories) {
-    if (!scene.goals_of(category).empty()) present.push_back(category);
+    if (!scene.goals_of(scene::objectnav_scene_category(category)).empty()) present.push_back(category);
   }
   return present;
 }
@@ -30,7 +31,8 @@ std::string least_used(const std::vector<std::string>& present, const std::map<s
 
 std::vector<ObjectNavGoal> category_goals(const GenerationScene& scene, const std::string& category) {
   std::vector<ObjectNavGoal> goals;
-  for (const SceneGoal* goal : scene.goals_of(category)) {
+  // the scene names ObjectNav's tv_monitor "tv" (HM3D-Semantics' raw name)
+  for (const SceneGoal* goal : scene.goals_of(scene::objectnav_scene_category(category))) {
     goals.push_back({goal->object->id, goal->id.str(), category, goal->visibility->box().center_m(),
                      goal->view_points});
   }

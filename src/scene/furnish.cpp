@@ -30,13 +30,26 @@ Box3f PlacedObject::bounds_m() const {
   return box;
 }
 
+int count_primitive_fallbacks(const HouseLayout& layout) {
+  return static_cast<int>(std::count_if(layout.objects.begin(), layout.objects.end(), [](const PlacedObject& o) {
+    return o.item != nullptr && o.item->primitive_fallback;
+  }));
+}
+
 HouseLayout furnish(const FloorPlan& plan, const FurnitureCatalog& catalog, const FurnishConfig& config,
                     std::mt19937_64* rng) {
   HouseLayout layout;
   layout.plan = plan;
   for (const Room& room : plan.rooms) {
     RoomFurnisher furnisher(layout.plan, room, catalog, config, rng, &layout);
-    furnisher.furnish();
+    if (furnisher.furnish()) continue;
+    // a room too small for what defines its type (a bedroom without room for
+    // a bed) is a hallway
+    Room hallway = room;
+    hallway.type = RoomType::hallway;
+    layout.plan.rooms[room.region_id].type = RoomType::hallway;
+    ++layout.retyped_rooms;
+    RoomFurnisher(layout.plan, hallway, catalog, config, rng, &layout).furnish();
   }
   return layout;
 }

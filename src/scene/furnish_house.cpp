@@ -53,6 +53,9 @@ HouseLayout furnish_house(const FloorPlan& plan, const FurnitureCatalog& catalog
       layout.objects.push_back(object);
     }
     layout.dropped_items += storey.dropped_items;
+    layout.primitive_fallbacks += storey.primitive_fallbacks;
+    layout.retyped_rooms += storey.retyped_rooms;
+    for (const Room& room : storey.plan.rooms) layout.plan.rooms.at(global.at(room.region_id)).type = room.type;
   }
   return layout;
 }

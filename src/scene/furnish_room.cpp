@@ -37,7 +37,6 @@ bool inside(const Rect2& outer, const Rect2& r) {
 
 constexpr float kEyeHeight_m = 1.5f;   // centre height of hung pictures and mirrors
 constexpr float kHangCeiling_m = 2.45f;  // hung objects stay below this
-constexpr float kMaxOnSurfaceHeight_m = 0.9f;  // no floor lamp on a nightstand
 constexpr float kChairDepth_m = 0.5f;          // kept around a table for its chairs
 
 }  // namespace
@@ -67,9 +66,13 @@ float RoomFurnisher::yaw_for(Side side) {
   return 0.0f;
 }
 
-void RoomFurnisher::furnish() {
+bool RoomFurnisher::furnish() {
   const auto& rules = furniture_rules(room_.type);
-  for (size_t i = 0; i < rules.size(); ++i) apply(rules[i], i);
+  for (size_t i = 0; i < rules.size(); ++i) {
+    apply(rules[i], i);
+    if (i == 0 && rules[0].probability >= 1.0f && objects_.empty()) return false;
+  }
+  return true;
 }
 
 std::vector<const CatalogItem*> RoomFurnisher::candidates(const char* categories) {
@@ -80,6 +83,14 @@ std::vector<const CatalogItem*> RoomFurnisher::candidates(const char* categories
     return items;
   }
   return {};
+}
+
+std::vector<int> RoomFurnisher::all_of(const char* categories) const {
+  std::vector<int> out;
+  for (int index : objects_) {
+    if (matches(layout_->objects[index].item->category, categories)) out.push_back(index);
+  }
+  return out;
 }
 
 int RoomFurnisher::find_partner(const char* categories) const {
@@ -105,8 +116,21 @@ void RoomFurnisher::apply(const FurnitureRule& rule, size_t rule_index) {
   // items in random order: when one does not fit, the next is tried; identical
   // copies all use the first item that fitted
   std::vector<const CatalogItem*> items = candidates(rule.categories);
+  // what hangs has an elevation (a hanging towel, not a folded one); what
+  // stands on a surface has none (a folded towel)
+  const bool hang = rule.placement == Placement::hang;
+  const auto on_wall = [](const CatalogItem* item) { return item->elevation_m > 0.5f; };
+  const auto placed_otherwise = [&](const CatalogItem* item) { return on_wall(item) != hang; };
+  if (std::any_of(items.begin(), items.end(), on_wall) && !std::all_of(items.begin(), items.end(), on_wall)) {
+    items.erase(std::remove_if(items.begin(), items.end(), placed_otherwise), items.end());
+  }
   if (items.empty()) return;
 
+  if (rule.placement == Placement::on_surface || rule.placement == Placement::on_shelf ||
+      rule.placement == Placement::on_seat) {
+    apply_on_supports(rule, std::move(items), count);
+    return;
+  }
   int placed = 0;
   if (rule.placement == Placement::beside || rule.placement == Placement::around) {
     for (const CatalogItem* item : items) {
@@ -137,7 +161,6 @@ bool RoomFurnisher::place_one(const FurnitureRule& rule, size_t rule_index, cons
              place_center(item, 0.0f, false);
     case Placement::rug: return place_center(item, 0.0f, true);
     case Placement::hang: return place_hang(item);
-    case Placement::on_surface: return item.size_m.y() <= kMaxOnSurfaceHeight_m && place_surface(item, partner);
     case Placement::in_front: return place_in_front(item, partner);
     case Placement::facing: {
       const PlacedObject& p = layout_->objects[partner];
@@ -146,7 +169,10 @@ bool RoomFurnisher::place_one(const FurnitureRule& rule, size_t rule_index, cons
       return place_wall(item, -1, &opposite, &along) || place_wall(item, -1, nullptr, nullptr);
     }
     case Placement::beside:
-    case Placement::around: break;  // placed as a group in apply()
+    case Placement::around:
+    case Placement::on_surface:
+    case Placement::on_shelf:
+    case Placement::on_seat: break;  // placed as a group in apply()
   }
   return false;
 }
@@ -168,6 +194,14 @@ Vec2f RoomFurnisher::against(Side side, float along, const Vec2f& size) const {
   return {interior_.x1 - 0.5f * size.x(), along};
 }
 
+int RoomFurnisher::touched_walls(const Rect2& f) const {
+  constexpr float kTouch_m = 0.01f;
+  return (std::fabs(f.z0 - interior_.z0) < kTouch_m ? 1 << north : 0) |
+         (std::fabs(f.z1 - interior_.z1) < kTouch_m ? 1 << south : 0) |
+         (std::fabs(f.x0 - interior_.x0) < kTouch_m ? 1 << west : 0) |
+         (std::fabs(f.x1 - interior_.x1) < kTouch_m ? 1 << east : 0);
+}
+
 bool RoomFurnisher::floor_free(const Rect2& f, bool against_wall, int group) const {
   if (!inside(interior_, f)) return false;
   for (const Rect2& k : keep_out_) {
@@ -178,7 +212,10 @@ bool RoomFurnisher::floor_free(const Rect2& f, bool against_wall, int group) con
     const PlacedObject& other = layout_->objects[objects_[i]];
     if (other.mount != Mount::floor) continue;
     const Rect2 o = other.footprint();
-    const bool tight = (group >= 0 && group_of_[i] == group) || (against_wall && other.against_wall);
+    // along one wall, wall pieces may stand side by side; across the room
+    // they keep the passage between them (a hallway stays open)
+    const bool tight = (group >= 0 && group_of_[i] == group) ||
+                       (against_wall && other.against_wall && (touched_walls(f) & touched_walls(o)) != 0);
     if (tight ? f.overlaps(o) : f.inflated(half_passage).overlaps(o.inflated(half_passage))) return false;
   }
   return true;
@@ -194,6 +231,7 @@ int RoomFurnisher::add(const CatalogItem& item, const Vec3f& base, float yaw, Mo
   object.mount = mount;
   object.support = support;
   object.against_wall = against_wall;
+  if (item.primitive_fallback) ++layout_->primitive_fallbacks;
   layout_->objects.push_back(object);
   const int index = static_cast<int>(layout_->objects.size()) - 1;
   objects_.push_back(index);
@@ -273,28 +311,6 @@ bool RoomFurnisher::place_hang(const CatalogItem& item) {
   return false;
 }
 
-bool RoomFurnisher::place_surface(const CatalogItem& item, int support) {
-  const PlacedObject& base = layout_->objects[support];
-  const Rect2 top = base.footprint().inflated(-0.02f);
-  const float top_y = base.bounds_m().max_m.y();
-  const float yaw = base.yaw_deg;
-  const Vec2f size = turned(item, yaw);
-  if (top.width_x() < size.x() || top.depth_z() < size.y()) return false;
-  for (int attempt = 0; attempt < config_.attempts_per_item; ++attempt) {
-    const Vec2f center(uniform(top.x0 + 0.5f * size.x(), top.x1 - 0.5f * size.x()),
-                       uniform(top.z0 + 0.5f * size.y(), top.z1 - 0.5f * size.y()));
-    const Rect2 f = rect_around(center, size);
-    const bool free = std::none_of(objects_.begin(), objects_.end(), [&](int index) {
-      const PlacedObject& other = layout_->objects[index];
-      return other.support == support && f.inflated(0.05f).overlaps(other.footprint());
-    });
-    if (!free) continue;
-    add(item, Vec3f(center.x(), top_y, center.y()), yaw, Mount::surface, support, false, -1);
-    return true;
-  }
-  return false;
-}
-
 int RoomFurnisher::place_beside(const CatalogItem& item, int partner, int count) {
   const PlacedObject p = layout_->objects[partner];
   const Side side = side_of(p);
@@ -328,31 +344,37 @@ int RoomFurnisher::place_around(const CatalogItem& item, int partner, int count)
   for (size_t i = 0; i < objects_.size(); ++i) {
     if (objects_[i] == partner) group_of_[i] = group;
   }
+  // the chair faces the table: its front (+z in its frame) towards the table
+  // centre, from side 0 (-z), 1 (+z), 2 (-x) or 3 (+x), at `along` in [0, 1]
+  // of the table's edge
+  int placed = 0;
+  const auto chair_at = [&](int side, float along) {
+    static const float kYaw[4] = {0.0f, 180.0f, 90.0f, -90.0f};
+    const float yaw = kYaw[side];
+    const Vec2f size = turned(item, yaw);
+    Vec2f center;
+    switch (side) {
+      case 0: center = {tf.x0 + along * tf.width_x(), tf.z0 - 0.5f * size.y()}; break;
+      case 1: center = {tf.x0 + along * tf.width_x(), tf.z1 + 0.5f * size.y()}; break;
+      case 2: center = {tf.x0 - 0.5f * size.x(), tf.z0 + along * tf.depth_z()}; break;
+      default: center = {tf.x1 + 0.5f * size.x(), tf.z0 + along * tf.depth_z()}; break;
+    }
+    if (!floor_free(rect_around(center, size), false, group)) return;
+    add(item, Vec3f(center.x(), 0.0f, center.y()), yaw, Mount::floor, -1, false, group);
+    ++placed;
+  };
   // chairs on the two long sides, alternating, evenly spaced along each
   const float long_len = long_x ? tf.width_x() : tf.depth_z();
   const int per_side = std::clamp(static_cast<int>(long_len / 0.6f), 1, 3);
-  int placed = 0;
+  const int long_sides[2] = {long_x ? 0 : 2, long_x ? 1 : 3};
+  const int short_sides[2] = {long_x ? 2 : 0, long_x ? 3 : 1};
+  const int on_long = std::min(count, 2 * per_side);
   for (int side = 0; side < 2; ++side) {
-    const int on_side = std::min(per_side, (count - side + 1) / 2);
-    for (int k = 0; k < on_side; ++k) {
-      const float t_along = (k + 1.0f) / (on_side + 1.0f);
-      // the chair faces the table: its front (+z in its frame) towards the table centre
-      float yaw;
-      Vec2f center;
-      if (long_x) {
-        yaw = side == 0 ? 0.0f : 180.0f;
-        const Vec2f size = turned(item, yaw);
-        center = {tf.x0 + t_along * tf.width_x(), side == 0 ? tf.z0 - 0.5f * size.y() : tf.z1 + 0.5f * size.y()};
-      } else {
-        yaw = side == 0 ? 90.0f : -90.0f;
-        const Vec2f size = turned(item, yaw);
-        center = {side == 0 ? tf.x0 - 0.5f * size.x() : tf.x1 + 0.5f * size.x(), tf.z0 + t_along * tf.depth_z()};
-      }
-      if (!floor_free(rect_around(center, turned(item, yaw)), false, group)) continue;
-      add(item, Vec3f(center.x(), 0.0f, center.y()), yaw, Mount::floor, -1, false, group);
-      ++placed;
-    }
+    const int on_side = (on_long - side + 1) / 2;
+    for (int k = 0; k < on_side; ++k) chair_at(long_sides[side], (k + 1.0f) / (on_side + 1.0f));
   }
+  // the rest at the two ends, one each
+  for (int end = 0; end < 2 && on_long + end < count; ++end) chair_at(short_sides[end], 0.5f);
   return placed;
 }
 

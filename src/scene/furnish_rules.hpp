@@ -14,15 +14,19 @@ enum class Placement {
   beside,        // against the same wall, left and right of `relation` (nightstands by the bed)
   around,        // facing `relation` on its sides (chairs around a table)
   in_front,      // one facing `relation` from the room side (a chair at a desk)
-  on_surface,    // on top of an object of category `relation`
-  hang,          // on a wall at eye height (pictures, mirrors, clocks)
+  on_surface,    // on top of an object of category `relation` (each of the count on a random one)
+  on_shelf,      // a row side by side on one shelf of each `relation` (books in a bookcase)
+  on_seat,       // on the seat of each `relation`, against its back (pillows on sofas, beds)
+  hang,          // on a wall at eye height, or at the item's elevation (pictures, clocks, rods)
 };
 
 struct FurnitureRule {
-  const char* categories;  // alternatives separated by '|': the first the catalog has is used
+  // HM3D raw names ("coffee table"), alternatives separated by '|': the
+  // first the catalog has is used
+  const char* categories;
   Placement placement;
   float probability;       // chance that the rule applies at all
-  int min_count, max_count;  // how many, when it applies
+  int min_count, max_count;  // how many, when it applies (on_shelf, on_seat: on each support)
   const char* relation;    // partner or support categories ('|' alternatives), or nullptr
   bool identical;          // every copy uses one catalog item (same appearance)
 };

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
+#include <optional>
 #include <set>
 
 #include "stegnav/core/data_paths.hpp"
@@ -26,12 +28,48 @@ std::string summary(const std::map<std::string, int>& failures) {
   return text;
 }
 
+// The layout without the objects no view point sees and what rests on them,
+// when those are all its problems and at most max_share of its objects;
+// else nullopt.
+std::optional<HouseLayout> without_unseen(const HouseLayout& layout, const HouseValidation& validation,
+                                          double max_share, int* removed) {
+  if (validation.ok()) return std::nullopt;
+  std::vector<bool> drop(layout.objects.size(), false);
+  for (const HouseProblem& problem : validation.problems) {
+    if (problem.check != HouseCheck::object_not_seen || problem.object < 0) return std::nullopt;
+    drop[static_cast<size_t>(problem.object)] = true;
+  }
+  // supports come before what they hold, so one pass in order finds every dependant
+  for (size_t i = 0; i < layout.objects.size(); ++i) {
+    const int support = layout.objects[i].support;
+    STEGNAV_CHECK(support < static_cast<int>(i), "a support comes before what it holds");
+    if (support >= 0 && drop[static_cast<size_t>(support)]) drop[i] = true;
+  }
+  const auto count = static_cast<int>(std::count(drop.begin(), drop.end(), true));
+  if (count > max_share * static_cast<double>(layout.objects.size())) return std::nullopt;
+  HouseLayout out = layout;
+  out.objects.clear();
+  std::vector<int> index(layout.objects.size(), -1);
+  for (size_t i = 0; i < layout.objects.size(); ++i) {
+    if (drop[i]) continue;
+    index[i] = static_cast<int>(out.objects.size());
+    PlacedObject object = layout.objects[i];
+    if (object.support >= 0) object.support = index[static_cast<size_t>(object.support)];
+    out.objects.push_back(object);
+  }
+  *removed = count;
+  return out;
+}
+
 }  // namespace
 
 void GeneratorConfig::validate() const {
   plan.validate();
   if (!(furnish.wall_thickness_m > 0.0f && furnish.wall_thickness_m <= 0.5f)) {
     throw Error(cat("generator: furnish.wall_thickness_m = ", furnish.wall_thickness_m, ": must be in (0, 0.5]"));
+  }
+  if (!(max_unseen_share >= 0.0 && max_unseen_share <= 1.0)) {
+    throw Error(cat("generator: max_unseen_share = ", max_unseen_share, ": must be in [0, 1]"));
   }
   if (max_attempts < 1 || max_attempts > 1000) {
     throw Error(cat("generator: max_attempts = ", max_attempts, ": must be in [1, 1000]"));
@@ -84,6 +122,13 @@ GeneratedHouse generate_house(std::uint64_t seed, const GeneratorConfig& config,
     HouseLayout layout = furnish_house(plan, catalog, config.furnish, &rng);
     HouseMesh house = build_house_mesh(layout, catalog, mesh_config);
     HouseValidation validation = validate_house(out.name, layout, house, mesh_config, config.validation);
+    int removed = 0;
+    if (std::optional<HouseLayout> seen = without_unseen(layout, validation, config.max_unseen_share, &removed)) {
+      // once: the objects no view point sees are taken out, and the house checked again
+      layout = std::move(*seen);
+      house = build_house_mesh(layout, catalog, mesh_config);
+      validation = validate_house(out.name, layout, house, mesh_config, config.validation);
+    }
     if (!validation.ok()) {
       std::set<std::string> reasons;
       for (const HouseProblem& problem : validation.problems) reasons.insert(to_string(problem.check));
@@ -93,6 +138,7 @@ GeneratedHouse generate_house(std::uint64_t seed, const GeneratorConfig& config,
       continue;
     }
     out.sub_seed = sub_seed;
+    out.unseen_removed = removed;
     out.mesh_config = mesh_config;
     out.info = make_scene_info(out.name, layout, house, catalog, mesh_config);
     out.layout = std::move(layout);

@@ -139,3 +139,15 @@ void build_case(const CaseStyle& style, PartBuilder* b) {
 }
 
 }  // namespace stegnav::scene
+
+namespace stegnav::scene {
+
+std::vector<float> open_case_shelf_tops(int shelves, float height_m) {
+  // as add_shelves lays out the boards of a case on a plinth (build_case)
+  const float t = 0.02f, bottom = 0.08f;
+  std::vector<float> tops;
+  for (int s = 0; s <= shelves; ++s) tops.push_back(bottom + (height_m - bottom - t) * s / (shelves + 1) + t);
+  return tops;
+}
+
+}  // namespace stegnav::scene

@@ -44,6 +44,8 @@ struct PrimitiveVariant {
   Vec3f main_color;        // the colour of the largest parts
   Vec3f trim_color;        // the colour of legs, handles, frames
   float elevation_m = 0.0f;  // height above the floor where it is placed (wall items)
+  float seat_height_m = 0.0f;  // seat or mattress top where pillows lie (sofas, beds); 0 = none
+  std::vector<float> shelf_heights_m = {};  // tops of the inner shelf boards (open cases), lowest first
 };
 
 // Composes a model from parts; a part's name is its material's name.
@@ -92,12 +94,15 @@ struct CaseStyle {
   float top_thickness_m = 0.0f;  // > 0: a worktop of the trim colour overhanging the carcass
 };
 void build_case(const CaseStyle& style, PartBuilder* b);
+// The tops of the bottom board and the inner shelves of an open case of
+// `shelves` shelves and this height on a plinth (build_case's layout), lowest first.
+std::vector<float> open_case_shelf_tops(int shelves, float height_m);
 
 using PrimitiveBuildFn = void (*)(PartBuilder* b);
 
 // A benchmark category with its variants and builder.
 struct PrimitiveKind {
-  std::string category;          // benchmark category, e.g. "chair"
+  std::string category;          // benchmark category (HM3D's raw name), e.g. "chair", "coffee table"
   std::string catalog_category;  // Sweet-Home-3D-style category, e.g. "Living room"
   PrimitiveBuildFn build;
   std::vector<PrimitiveVariant> variants;
@@ -105,10 +110,14 @@ struct PrimitiveKind {
 
 std::vector<PrimitiveKind> seating_kinds();   // chair, armchair, sofa, stool, bench
 std::vector<PrimitiveKind> bedroom_kinds();   // bed, nightstand, dresser, wardrobe, mirror
-std::vector<PrimitiveKind> kitchen_kinds();   // refrigerator, microwave, stove, oven, counter, sink, washer
-std::vector<PrimitiveKind> table_kinds();     // table, coffee_table, desk
+std::vector<PrimitiveKind> kitchen_kinds();   // refrigerator, microwave, stove, oven, kitchen counter, sink, washing machine
+std::vector<PrimitiveKind> table_kinds();     // table, coffee table, desk
 std::vector<PrimitiveKind> bathroom_kinds();  // toilet, bathtub, shower, towel
-std::vector<PrimitiveKind> living_kinds();    // tv_monitor, bookcase, cabinet, piano, lamp
+std::vector<PrimitiveKind> living_kinds();    // tv, bookshelf, cabinet, piano, lamp
 std::vector<PrimitiveKind> decor_kinds();     // plant, vase, rug, clock, picture
+std::vector<PrimitiveKind> tabletop_kinds();  // book, cup, bottle, bowl, candle, remote control
+std::vector<PrimitiveKind> household_kinds();  // pillow, shoe, toy, box, basket, trashcan
+std::vector<PrimitiveKind> appliance_kinds();  // coffee machine, toaster, kettle, dishwasher, island
+std::vector<PrimitiveKind> fixture_kinds();   // shower dial, clothes hanger rod
 
 }  // namespace stegnav::scene

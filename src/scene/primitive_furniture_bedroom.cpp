@@ -6,8 +6,8 @@ namespace {
 
 using namespace colors;
 
-// Legs and side rails holding thick bedding of the main colour, pillows, and
-// a headboard at the back (-z). shape 1 adds a footboard.
+// Legs and side rails holding thick bedding of the main colour, and a
+// headboard at the back (-z). shape 1 adds a footboard.
 void build_bed(PartBuilder* b) {
   const float hx = b->hx(), hz = b->hz(), h = b->h();
   const float head_t = 0.06f;
@@ -21,13 +21,7 @@ void build_bed(PartBuilder* b) {
   b->box("rail", b->trim(), {hx - 0.04f, 0.12f, z0}, {hx, 0.3f, z1});
   if (!footboard) b->box("rail", b->trim(), {-hx + 0.04f, 0.12f, z1 - 0.04f}, {hx - 0.04f, 0.3f, z1});
   b->box("bedding", b->main(), {-hx + 0.02f, 0.25f, z0}, {hx - 0.02f, 0.55f, z1 - 0.02f});
-  // one pillow per 0.8 m of width
-  const int pillows = hx > 0.6f ? 2 : 1;
-  const float pillow_w = (2.0f * hx - 0.1f) / pillows;
-  for (int p = 0; p < pillows; ++p) {
-    const float x0 = -hx + 0.05f + p * pillow_w;
-    b->box("pillow", kWhite, {x0 + 0.02f, 0.55f, z0 + 0.05f}, {x0 + pillow_w - 0.02f, 0.65f, z0 + 0.4f});
-  }
+  // its pillows are objects of their own (furnish_rules.cpp), lying on the bedding at 0.55 m
 }
 
 // Case pieces: the shape chooses the fronts.
@@ -80,9 +74,9 @@ void build_mirror(PartBuilder* b) {
 std::vector<PrimitiveKind> bedroom_kinds() {
   return {
       {"bed", "Bedroom", build_bed,
-       {{"double_white", "Double bed", 0, {1.6f, 1.0f, 2.1f}, "white", kWhite, kWood},
-        {"single_blue", "Single bed", 1, {0.95f, 0.9f, 2.05f}, "blue", kBlue, kLightWood},
-        {"double_red", "Double bed with red duvet", 1, {1.5f, 1.1f, 2.08f}, "red", kRed, kDarkWood}}},
+       {{"double_white", "Double bed", 0, {1.6f, 1.0f, 2.1f}, "white", kWhite, kWood, 0.0f, 0.55f},
+        {"single_blue", "Single bed", 1, {0.95f, 0.9f, 2.05f}, "blue", kBlue, kLightWood, 0.0f, 0.55f},
+        {"double_red", "Double bed with red duvet", 1, {1.5f, 1.1f, 2.08f}, "red", kRed, kDarkWood, 0.0f, 0.55f}}},
       {"nightstand", "Bedroom", build_nightstand,
        {{"wood_brown", "Bedside table", 0, {0.45f, 0.55f, 0.4f}, "brown", kWood, kDarkWood},
         {"white", "White bedside table", 1, {0.5f, 0.5f, 0.4f}, "white", kWhite, kSteel}}},

@@ -95,7 +95,9 @@ std::vector<PrimitiveKind> decor_kinds() {
       {"plant", "Living room", build_plant,
        {{"bush_green", "Potted plant", 0, {0.6f, 1.0f, 0.6f}, "green", kGreen, kTerracotta},
         {"tall_green", "Tall plant", 1, {0.5f, 1.7f, 0.5f}, "green", kGreen, kWhite},
-        {"small_green", "Small plant", 2, {0.25f, 0.35f, 0.25f}, "green", kGreen, kTerracotta}}},
+        {"small_green", "Small plant", 2, {0.25f, 0.35f, 0.25f}, "green", kGreen, kTerracotta},
+        {"flowers_pink", "Pot of flowers", 2, {0.22f, 0.32f, 0.22f}, "pink", kPink, kWhite},
+        {"succulent_green", "Succulent", 2, {0.16f, 0.2f, 0.16f}, "green", kGreen, kWhite}}},
       {"vase", "Living room", build_vase,
        {{"blue", "Blue vase", 0, {0.2f, 0.4f, 0.2f}, "blue", kBlue, kBlue},
         {"red", "Red vase", 1, {0.22f, 0.3f, 0.22f}, "red", kRed, kRed},
@@ -110,7 +112,9 @@ std::vector<PrimitiveKind> decor_kinds() {
       {"picture", "Living room", build_picture,
        {{"landscape_blue", "Landscape picture", 0, {0.8f, 0.6f, 0.03f}, "blue", kBlue, kWood, 1.3f},
         {"portrait_red", "Portrait picture", 0, {0.5f, 0.7f, 0.03f}, "red", kRed, kBlack, 1.4f},
-        {"poster_yellow", "Yellow poster", 0, {0.6f, 0.9f, 0.02f}, "yellow", kYellow, kWhite, 1.2f}}},
+        {"poster_yellow", "Yellow poster", 0, {0.6f, 0.9f, 0.02f}, "yellow", kYellow, kWhite, 1.2f},
+        {"photo_green", "Framed photo", 0, {0.32f, 0.42f, 0.02f}, "green", kGreen, kBlack, 1.45f},
+        {"panorama_orange", "Wide painting", 0, {1.1f, 0.5f, 0.03f}, "orange", kOrange, kDarkWood, 1.35f}}},
   };
 }
 

@@ -8,7 +8,7 @@ using namespace colors;
 
 // shape 0: a flat TV on a foot; 1: a desk monitor on a stand; 2: an old
 // CRT set, a deep box with a screen at the front.
-void build_tv_monitor(PartBuilder* b) {
+void build_tv(PartBuilder* b) {
   const float hx = b->hx(), hz = b->hz(), h = b->h();
   if (b->variant().shape == 2) {
     b->box("case", b->main(), {-hx, 0.0f, -hz}, {hx, h, hz - 0.01f});
@@ -23,22 +23,11 @@ void build_tv_monitor(PartBuilder* b) {
   b->box("screen", kBlack, {-hx + 0.015f, foot_h + neck + 0.015f, 0.03f}, {hx - 0.015f, h - 0.015f, 0.035f});
 }
 
+// Open shelves; the books on them are objects of their own (furnish_rules.cpp).
 void build_bookcase(PartBuilder* b) {
   CaseStyle style;
   style.shelves = b->variant().shape == 1 ? 3 : 4;
   build_case(style, b);
-  // a few rows of books, in three colours so that the case's colour dominates
-  const float hx = b->hx(), hz = b->hz(), h = b->h();
-  const float step = (h - 0.1f) / (style.shelves + 1);
-  const Vec3f book_colors[3] = {kRed, kBlue, kGreen};
-  const char* book_parts[3] = {"book_red", "book_blue", "book_green"};
-  for (int s = 0; s < style.shelves; s += 2) {
-    const float y = 0.08f + 0.02f + s * step;
-    for (int k = 0; k < 6; ++k) {
-      const float x = -hx + 0.05f + k * 0.05f;
-      b->box(book_parts[k % 3], book_colors[k % 3], {x, y, -hz + 0.05f}, {x + 0.04f, y + 0.22f, 0.5f * hz});
-    }
-  }
 }
 
 void build_cabinet(PartBuilder* b) {
@@ -77,10 +66,23 @@ void build_piano(PartBuilder* b) {
   b->cylinder("leg", b->main(), {0.0f, 0.0f, -hz + 0.15f}, 0.05f, body_bottom);
 }
 
+// A desk lamp: a disc foot, an arm leaning forward and a cone head at its end.
+void build_desk_lamp(PartBuilder* b) {
+  const float hx = b->hx(), hz = b->hz(), h = b->h();
+  b->cylinder("base", b->trim(), {0.0f, 0.0f, -hz + hx}, hx, 0.03f);
+  b->box("arm", b->trim(), {-0.012f, 0.03f, -hz + hx - 0.012f}, {0.012f, h - 0.06f, -hz + hx + 0.012f});
+  b->box("arm", b->trim(), {-0.012f, h - 0.08f, -hz + hx}, {0.012f, h - 0.05f, hz - 0.08f});
+  b->frustum("shade", b->main(), {0.0f, h - 0.16f, hz - 0.08f}, Axis::y, 0.08f, 0.03f, 0.16f);
+}
+
 // shape 0: a floor lamp (disc base, pole, shade); 1: a table lamp with a
-// round body under the shade.
+// round body under the shade; 2: a desk lamp.
 void build_lamp(PartBuilder* b) {
   const float hx = b->hx(), h = b->h();
+  if (b->variant().shape == 2) {
+    build_desk_lamp(b);
+    return;
+  }
   const float shade_h = b->variant().shape == 0 ? 0.35f : 0.45f * h;
   const float shade_bottom = h - shade_h;
   if (b->variant().shape == 0) {
@@ -97,13 +99,17 @@ void build_lamp(PartBuilder* b) {
 
 std::vector<PrimitiveKind> living_kinds() {
   return {
-      {"tv_monitor", "Living room", build_tv_monitor,
+      {"tv", "Living room", build_tv,
        {{"flat_black", "Flat TV", 0, {1.23f, 0.78f, 0.24f}, "black", kBlack, kDarkGrey},
         {"monitor_black", "Computer monitor", 1, {0.55f, 0.45f, 0.2f}, "black", kBlack, kDarkGrey},
         {"crt_grey", "CRT television", 2, {0.6f, 0.5f, 0.5f}, "grey", kGrey, kBlack}}},
-      {"bookcase", "Living room", build_bookcase,
-       {{"wood_brown", "Bookcase", 0, {0.8f, 1.8f, 0.32f}, "brown", kWood, kWood},
-        {"white", "White bookcase", 1, {0.8f, 1.2f, 0.3f}, "white", kWhite, kWhite}}},
+      {"bookshelf", "Living room", build_bookcase,
+       {{"wood_brown", "Bookcase", 0, {0.8f, 1.8f, 0.32f}, "brown", kWood, kWood, 0.0f, 0.0f,
+         open_case_shelf_tops(4, 1.8f)},
+        {"white", "White bookcase", 1, {0.8f, 1.2f, 0.3f}, "white", kWhite, kWhite, 0.0f, 0.0f,
+         open_case_shelf_tops(3, 1.2f)},
+        {"wide_brown", "Wide bookcase", 0, {1.2f, 1.8f, 0.34f}, "brown", kDarkWood, kDarkWood, 0.0f, 0.0f,
+         open_case_shelf_tops(4, 1.8f)}}},
       {"cabinet", "Living room", build_cabinet,
        {{"wood_brown", "Cabinet", 0, {0.9f, 0.85f, 0.45f}, "brown", kDarkWood, kSteel},
         {"filing_grey", "Filing cabinet", 1, {0.47f, 1.32f, 0.62f}, "grey", kGrey, kDarkGrey},
@@ -115,7 +121,9 @@ std::vector<PrimitiveKind> living_kinds() {
       {"lamp", "Lights", build_lamp,
        {{"floor_white", "Floor lamp", 0, {0.42f, 1.6f, 0.42f}, "white", kWhite, kBlack},
         {"table_beige", "Table lamp", 1, {0.3f, 0.5f, 0.3f}, "beige", kBeige, kBlue},
-        {"floor_orange", "Orange floor lamp", 0, {0.4f, 1.5f, 0.4f}, "orange", kOrange, kSteel}}},
+        {"floor_orange", "Orange floor lamp", 0, {0.4f, 1.5f, 0.4f}, "orange", kOrange, kSteel},
+        {"table_white", "White table lamp", 1, {0.26f, 0.45f, 0.26f}, "white", kWhite, kGrey},
+        {"desk_black", "Desk lamp", 2, {0.18f, 0.45f, 0.36f}, "black", kBlack, kBlack}}},
   };
 }
 

@@ -43,7 +43,8 @@ void build_chair(PartBuilder* b) {
   }
 }
 
-// Upholstered seats: a base, `seats` cushions, arms and a back. shape 0:
+// Upholstered seats: a base, `seats` cushions (their top 0.36 m above the
+// foot: the variants' seat_height_m), arms and a back. shape 0:
 // on a plinth with wide arms; 1: on round legs; 2: low, thin arms.
 void build_upholstered(PartBuilder* b, int seats) {
   const float hx = b->hx(), hz = b->hz(), h = b->h();
@@ -111,12 +112,12 @@ std::vector<PrimitiveKind> seating_kinds() {
         {"plastic_white", "Plastic chair", 1, {0.47f, 0.82f, 0.52f}, "white", kWhite, kSteel},
         {"office_black", "Office chair", 2, {0.62f, 1.0f, 0.62f}, "black", kBlack, kDarkGrey}}},
       {"armchair", "Living room", build_armchair,
-       {{"fabric_blue", "Blue armchair", 0, {0.85f, 0.85f, 0.85f}, "blue", kBlue, kDarkGrey},
-        {"leather_brown", "Leather armchair", 1, {0.9f, 0.95f, 0.9f}, "brown", kDarkWood, kBlack}}},
+       {{"fabric_blue", "Blue armchair", 0, {0.85f, 0.85f, 0.85f}, "blue", kBlue, kDarkGrey, 0.0f, 0.42f},
+        {"leather_brown", "Leather armchair", 1, {0.9f, 0.95f, 0.9f}, "brown", kDarkWood, kBlack, 0.0f, 0.48f}}},
       {"sofa", "Living room", build_sofa,
-       {{"fabric_grey", "Grey sofa", 0, {2.1f, 0.85f, 0.92f}, "grey", kGrey, kDarkGrey},
-        {"leather_black", "Black leather sofa", 1, {1.9f, 0.8f, 0.88f}, "black", kBlack, kSteel},
-        {"fabric_green", "Green two-seat sofa", 2, {1.6f, 0.75f, 0.85f}, "green", kGreen, kDarkWood}}},
+       {{"fabric_grey", "Grey sofa", 0, {2.1f, 0.85f, 0.92f}, "grey", kGrey, kDarkGrey, 0.0f, 0.42f},
+        {"leather_black", "Black leather sofa", 1, {1.9f, 0.8f, 0.88f}, "black", kBlack, kSteel, 0.0f, 0.48f},
+        {"fabric_green", "Green two-seat sofa", 2, {1.6f, 0.75f, 0.85f}, "green", kGreen, kDarkWood, 0.0f, 0.42f}}},
       {"stool", "Kitchen", build_stool,
        {{"wood_brown", "Wooden stool", 0, {0.36f, 0.46f, 0.36f}, "brown", kLightWood, kWood},
         {"bar_red", "Red bar stool", 1, {0.4f, 0.76f, 0.4f}, "red", kRed, kSteel}}},

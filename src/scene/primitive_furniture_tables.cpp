@@ -76,7 +76,7 @@ std::vector<PrimitiveKind> table_kinds() {
        {{"wood_brown", "Dining table", 0, {1.6f, 0.75f, 0.9f}, "brown", kWood, kDarkWood},
         {"round_white", "Round table", 1, {1.0f, 0.74f, 1.0f}, "white", kWhite, kSteel},
         {"glass_black", "Black table", 2, {1.4f, 0.76f, 0.8f}, "black", kBlack, kSteel}}},
-      {"coffee_table", "Living room", build_coffee_table,
+      {"coffee table", "Living room", build_coffee_table,
        {{"wood_brown", "Coffee table", 0, {1.1f, 0.45f, 0.6f}, "brown", kLightWood, kWood},
         {"round_black", "Round coffee table", 1, {0.8f, 0.42f, 0.8f}, "black", kBlack, kSteel}}},
       {"desk", "Office", build_desk,

@@ -526,15 +526,16 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
   const House& h = house();
   TempDir dir("stegnav-bad-disk");
   const std::string disk = dir.path("disk");
-  // a 1 MiB tmpfs with 20 KiB left (the filler is the space freed later; the
-  // manifest, which names every setting and data file, takes 12 KiB of it, so
-  // the first episode's lines fit and the second's do not); without mount
-  // rights, a 12 KiB file-size limit instead (the manifest fits under it)
+  // a 1 MiB tmpfs with 24 KiB (six 4 KiB pages) left (the filler is the
+  // space freed later): the manifest, which names every setting and data
+  // file, takes three pages, the first episode's lines three more (its
+  // subtask lines are just over 4 KiB), and the second's do not fit; without
+  // mount rights, a 12 KiB file-size limit instead (the manifest fits under it)
   Tmpfs tmpfs(disk, "size=1m");
   const std::string filler = disk + "/filler";
   std::string limit;  // the shell prefix that makes writes fail
   if (tmpfs.mounted()) {
-    write_text(filler, std::string(1004 * 1024, '\0'));
+    write_text(filler, std::string(1000 * 1024, '\0'));
   } else {
     limit = "trap '' XFSZ; ulimit -f 12; ";
   }

@@ -36,7 +36,7 @@ TEST_CASE("room type inference picks the type the categories point to", "[core]"
   CHECK(priors.best_room_type({"bed", "nightstand"}) == std::optional<std::string>("bedroom"));
   CHECK(priors.best_room_type({"toilet", "sink", "mirror"}) == std::optional<std::string>("bathroom"));
   CHECK(priors.best_room_type({"refrigerator", "chair", "chair"}) == std::optional<std::string>("kitchen"));
-  CHECK(priors.best_room_type({"sofa", "tv_monitor", "plant"}) == std::optional<std::string>("living room"));
+  CHECK(priors.best_room_type({"sofa", "tv", "plant"}) == std::optional<std::string>("living room"));
   CHECK(priors.best_room_type({"table", "chair", "chair", "chair", "chair", "sideboard"}) ==
         std::optional<std::string>("dining room"));
   // too little evidence: no type

@@ -165,7 +165,7 @@ TEST_CASE("sh3d catalog: the real Sweet Home 3D catalogs (when fetched)", "[cata
   WARN("sh3d catalog: " << catalog.items().size() << " items\n"
                         << counts.str() << "mapped: " << categories.str());
   CHECK(per_source.size() >= 6);
-  for (const char* objectnav : {"chair", "sofa", "bed", "toilet", "tv_monitor", "plant"}) {
+  for (const char* objectnav : {"chair", "sofa", "bed", "toilet", "tv", "plant"}) {
     INFO(objectnav);
     CHECK(catalog.items_of(objectnav).size() >= 2);
   }

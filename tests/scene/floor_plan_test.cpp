@@ -43,7 +43,7 @@ TEST_CASE("floor plans tile the footprint with rooms in range", "[floor_plan]") 
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const FloorPlan plan = plan_for(seed);
     INFO("seed " << seed);
-    CHECK(plan.rooms.size() >= 6);
+    CHECK(plan.rooms.size() >= 8);
     CHECK(plan.rooms.size() <= 20);
     CHECK(plan.footprint.area() >= 40.0f * 0.97f);
     CHECK(plan.footprint.area() <= 400.0f * 1.03f);

@@ -1,24 +1,22 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
 #include "stegnav/scene/house_layout.hpp"
+#include "support/scene_files.hpp"
 
 using namespace stegnav;
 using namespace stegnav::scene;
 
 namespace {
 
-const FurnitureCatalog& catalog() {
-  static const FurnitureCatalog primitives = make_primitive_catalog();
-  return primitives;
-}
-
 HouseLayout layout_for(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const FloorPlan plan = make_floor_plan(FloorPlanConfig{}, &rng);
-  return furnish(plan, catalog(), FurnishConfig{}, &rng);
+  return furnish(plan, stegnav::test::primitive_catalog(), FurnishConfig{}, &rng);
 }
 
 bool touches_or_overlaps(const Rect2& a, const Rect2& b, float gap) {
@@ -65,11 +63,13 @@ TEST_CASE("free-standing furniture keeps a 0.6 m passage to unrelated furniture"
     const HouseLayout layout = layout_for(seed);
     for (size_t i = 0; i < layout.objects.size(); ++i) {
       const PlacedObject& a = layout.objects[i];
-      if (a.mount != Mount::floor || a.against_wall || a.item->category == "chair") continue;
+      // seats around a table or an island stand close to it
+      const auto seat = [](const PlacedObject& o) { return o.item->category == "chair" || o.item->category == "stool"; };
+      if (a.mount != Mount::floor || a.against_wall || seat(a)) continue;
       if (a.item->category == "rug") continue;
       for (size_t j = 0; j < layout.objects.size(); ++j) {
         const PlacedObject& b = layout.objects[j];
-        if (j == i || b.mount != Mount::floor || b.region_id != a.region_id || b.item->category == "chair") continue;
+        if (j == i || b.mount != Mount::floor || b.region_id != a.region_id || seat(b)) continue;
         if (b.item->category == "rug") continue;
         INFO("seed " << seed << ": " << a.item->id << " and " << b.item->id);
         CHECK_FALSE(touches_or_overlaps(a.footprint(), b.footprint(), 0.6f - 1e-3f));
@@ -93,12 +93,12 @@ TEST_CASE("rooms hold what their type calls for", "[furnish]") {
   CHECK(seen[RoomType::bathroom]["toilet"] == rooms[RoomType::bathroom]);
   CHECK(seen[RoomType::living_room]["sofa"] == rooms[RoomType::living_room]);
   CHECK(seen[RoomType::kitchen]["refrigerator"] == rooms[RoomType::kitchen]);
-  CHECK(seen[RoomType::living_room]["tv_monitor"] > rooms[RoomType::living_room] / 2);
+  CHECK(seen[RoomType::living_room]["tv"] > rooms[RoomType::living_room] / 2);
   CHECK(seen[RoomType::bedroom]["nightstand"] > rooms[RoomType::bedroom] / 2);
 }
 
-TEST_CASE("objects on surfaces stand on their support's top", "[furnish]") {
-  int on_surfaces = 0;
+TEST_CASE("objects on surfaces stand on their support's top, a shelf or a seat", "[furnish]") {
+  int on_surfaces = 0, on_tops = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const HouseLayout layout = layout_for(seed);
     for (const PlacedObject& o : layout.objects) {
@@ -106,13 +106,21 @@ TEST_CASE("objects on surfaces stand on their support's top", "[furnish]") {
       ++on_surfaces;
       REQUIRE(o.support >= 0);
       const PlacedObject& s = layout.objects[o.support];
-      CHECK(o.base_m.y() == Approx(s.bounds_m().max_m.y()));
+      const CatalogItem& support = *s.item;
+      // the top, one of its shelves, or its seat (pillows)
+      std::vector<float> levels = support.shelf_heights_m;
+      levels.push_back(support.size_m.y());
+      if (support.seat_height_m > 0.0f) levels.push_back(support.seat_height_m);
+      const float above = o.base_m.y() - s.base_m.y();
+      CHECK(std::any_of(levels.begin(), levels.end(), [&](float y) { return std::abs(y - above) < 1e-4f; }));
+      on_tops += std::abs(above - support.size_m.y()) < 1e-4f;
       CHECK(o.footprint().x0 >= s.footprint().x0);
       CHECK(o.footprint().x1 <= s.footprint().x1);
       CHECK(o.region_id == s.region_id);
     }
   }
   CHECK(on_surfaces > 30);
+  CHECK(on_tops > 30);
 }
 
 TEST_CASE("several instances of a category, some of identical appearance", "[furnish]") {

@@ -180,7 +180,14 @@ TEST_CASE("house generator: a Sweet Home 3D scene keeps its textures through the
   CHECK(report.loaded > 100);
   const scene::GeneratedHouse h = scene::generate_house(9, config, catalog);
   CHECK(h.validation.ok());
-  for (const scene::ObjectInfo& o : h.info.objects) CHECK(o.source.rfind("sh3d-", 0) == 0);
+  // Sweet Home 3D models, and primitives only for the categories it lacks (pillows, shoes ...)
+  size_t fallbacks = 0;
+  for (const scene::ObjectInfo& o : h.info.objects) {
+    CHECK((o.source.rfind("sh3d-", 0) == 0 || o.source == "primitives"));
+    fallbacks += o.source == "primitives";
+  }
+  CHECK(static_cast<int>(fallbacks) == scene::count_primitive_fallbacks(h.layout));
+  CHECK(fallbacks < h.info.objects.size() / 2);
   const TempDir dir;
   const scene::Hm3dScenePaths paths = scene::write_hm3d_scene(dir.root(), "val", h.name, h.house, h.info);
   const sim::SceneAssetPtr scene = sim::load_scene(paths.glb);

@@ -103,7 +103,7 @@ TEST_CASE("primitive catalog: the ObjectNav six and at least 12 more categories,
           "[catalog]") {
   const FurnitureCatalog catalog = make_primitive_catalog();
   const std::vector<std::string> categories = catalog.categories();
-  for (const char* objectnav : {"chair", "sofa", "bed", "toilet", "tv_monitor", "plant"}) {
+  for (const char* objectnav : {"chair", "sofa", "bed", "toilet", "tv", "plant"}) {
     INFO(objectnav);
     CHECK(std::count(categories.begin(), categories.end(), objectnav) == 1);
   }

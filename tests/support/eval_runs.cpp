@@ -32,7 +32,7 @@ namespace {
 // generates the tiny split under `root` with stegnav itself
 void generate_tiny_split(const std::string& root, int episodes_per_scene) {
   const CommandResult scenes =
-      stegnav_in_source("gen-scenes --out " + shell_quote(root) + " --count 1 --seed 11 --min-rooms 3 --max-rooms 4");
+      stegnav_in_source("gen-scenes --out " + shell_quote(root) + " --count 1 --seed 11 --min-rooms 3 --max-rooms 4 --storeys 1");
   INFO(scenes.stderr_text);
   REQUIRE(scenes.exit_code == 0);
   const CommandResult episodes = stegnav_in_source("gen-episodes --scenes " + shell_quote(root + "/scenes/val") +

@@ -26,7 +26,8 @@ struct RoomPriors {
   // the best score below this gives no room type (the caller's fallback label)
   double min_score = 0.8;
 
-  // Weight of `category` in `room_type` (0 when either is unknown).
+  // Weight of `category` in `room_type` (0 when either is unknown); a
+  // category with spaces ("coffee table") also finds the file's coffee_table.
   double weight(const std::string& room_type, const std::string& category) const;
   // Score of `room_type` for the categories (each occurrence counts).
   double score(const std::string& room_type, const std::vector<std::string>& categories) const;

@@ -20,7 +20,9 @@ struct CatalogItem {
   std::string id;                // unique in a catalog: "primitives#chair_wood_brown", "eTeks#bed140x190"
   std::string name;              // the source's display name, e.g. "Bed 140x190"
   std::string catalog_category;  // the source's category, e.g. "Bedroom"
-  std::string category;          // benchmark category, e.g. "bed"; "" = unmapped (not placed as an object)
+  // benchmark category: HM3D-Semantics' raw name, lower case, words separated
+  // by spaces ("bed", "coffee table"); "" = unmapped (not placed as an object)
+  std::string category;
   std::string color_name;        // dominant colour (color_palette()); "" until the model is loaded
   std::string source;            // "primitives", "sh3d-default", "sh3d-<library>" (lower case)
   std::string model_path;        // absolute path of the OBJ file; "" for built-in models
@@ -28,6 +30,11 @@ struct CatalogItem {
   Eigen::Matrix3f model_rotation = Eigen::Matrix3f::Identity();
   Vec3f size_m = Vec3f::Ones();  // width along x, height along y, depth along z (in metres)
   float elevation_m = 0.0f;      // height of the base above the floor (in metres), e.g. a wall picture's
+  float seat_height_m = 0.0f;    // seat or mattress top above the base (in metres) where pillows lie; 0 = unknown
+  std::vector<float> shelf_heights_m;  // tops of the inner shelves above the base (in metres), lowest first; the top of the box is not listed
+  // a built-in primitive standing in for a category the configured catalog
+  // lacks (with_primitive_fallbacks); furnish() counts the objects placed from these
+  bool primitive_fallback = false;
   bool door_or_window = false;   // a door or window: kept, never a benchmark object
   std::string creator;           // the model's author
   std::string license;           // the licence the source gives for it
@@ -96,6 +103,11 @@ FurnitureCatalog load_sh3d_catalog(const std::string& assets_dir, const Category
 FurnitureCatalog read_sh3d_catalog_file(const std::string& properties_path, const std::string& model_root,
                                         const std::string& source, const CategoryRules& rules);
 
+// The catalog with, appended, the built-in primitive items of every category
+// it lacks, each marked primitive_fallback: a Sweet Home 3D catalog without
+// pillows still gets pillows, and HouseLayout::primitive_fallbacks counts them.
+FurnitureCatalog with_primitive_fallbacks(const FurnitureCatalog& catalog);
+
 // Both catalogs' items, a's first; throws stegnav::Error for an id in both.
 FurnitureCatalog merge(const FurnitureCatalog& a, const FurnitureCatalog& b);
 
@@ -111,7 +123,8 @@ enum class CatalogSource { primitives, sh3d, both };
 CatalogSource parse_catalog_source(std::string_view name);
 std::string_view to_string(CatalogSource source);
 // The chosen catalogs, merged (primitives first); the sh3d ones read with
-// load_sh3d_catalog(assets_dir, rules). Models are not loaded.
+// load_sh3d_catalog(assets_dir, rules). "sh3d" alone gets primitive items for
+// the categories it lacks (with_primitive_fallbacks). Models are not loaded.
 FurnitureCatalog make_catalog(CatalogSource source, const std::string& assets_dir,
                               const CategoryRules& rules);
 

@@ -55,7 +55,7 @@ struct WallSegment {
 };
 
 struct FloorPlanConfig {
-  int min_rooms = 6, max_rooms = 20;         // room count range (a house's, the stair rooms not counted)
+  int min_rooms = 8, max_rooms = 20;         // room count range (a house's, the stair rooms not counted)
   float min_area_m2 = 40, max_area_m2 = 400;  // footprint area range (a storey's; HM3D's: 35-428 m2)
   float min_room_side_m = 2.2f;              // no room narrower than this
   float door_width_m = 0.95f;                // opening width (>= 0.9)

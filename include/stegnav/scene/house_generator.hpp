@@ -5,7 +5,12 @@
 // Attempt k (0-based) of house `seed` draws everything from
 // std::mt19937_64(seed * 1000 + k): first the storey count
 // (plan.storey_weights), then the floor plan (make_house_plan, storeys
-// wall_height_m + the slab apart), then the furniture (furnish_house). The first attempt that passes validate_house() is kept, so the
+// wall_height_m + the slab apart), then the furniture (furnish_house).
+// When the only problems of an attempt are objects no view point sees, and
+// they (with what rests on them) are at most max_unseen_share of the
+// objects, they are taken out and the house is validated again, once: with
+// hundreds of small objects a pillow behind a cushion is common, and HM3D's
+// own annotations hold objects no goal is made of. The first attempt that passes validate_house() is kept, so the
 // same seed, configuration and catalog always give the same house.
 #include <cstdint>
 #include <map>
@@ -26,6 +31,7 @@ struct GeneratorConfig {
   FurnishConfig furnish;                 // wall thickness, passages, door clearance
   float wall_height_m = 2.6f;            // walls and ceilings (in metres)
   int max_attempts = 20;                 // layouts tried per house before giving up, in [1, 1000]
+  double max_unseen_share = 0.1;         // unseen objects taken out rather than the layout refused, in [0, 1]
   CatalogSource catalog = CatalogSource::primitives;  // which furniture catalogs (see make_generator_catalog)
   std::string assets_dir = "assets";     // where scripts/fetch-assets.sh put the Sweet Home 3D files
   std::string category_rules = "configs/catalog_categories.json";  // SH3D name -> category rules (under the data root when relative)
@@ -46,6 +52,7 @@ struct GeneratedHouse {
   SceneInfo info;
   HouseValidation validation;  // of the accepted attempt
   int attempts = 0;            // layouts tried, the accepted one included
+  int unseen_removed = 0;      // objects taken out of the accepted layout because no view point saw them
   // failing attempts by reason: a HouseCheck name ("object_not_seen", ...) or
   // "floor_plan" (no plan could be made); an attempt counts once per reason
   std::map<std::string, int> failures_by_reason;

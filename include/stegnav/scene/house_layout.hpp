@@ -13,7 +13,7 @@ namespace stegnav::scene {
 
 enum class Mount {
   floor,    // stands on the floor
-  surface,  // stands on another object (PlacedObject::support)
+  surface,  // stands on another object (PlacedObject::support): its top, a shelf or a seat
   wall,     // hangs on a wall (pictures, mirrors, clocks)
 };
 
@@ -43,11 +43,24 @@ struct HouseLayout {
   FloorPlan plan;
   std::vector<PlacedObject> objects;
   int dropped_items = 0;  // wanted but found no free place
+  // objects placed from a built-in primitive because the configured catalog
+  // lacked their category (CatalogItem::primitive_fallback)
+  int primitive_fallbacks = 0;
+  // rooms furnished as hallways because what defines their type did not fit
+  // (FloorPlan::rooms has the new type)
+  int retyped_rooms = 0;
 };
 
-// Furnishes every room by its type with realistic co-occurrence; deterministic
-// for the generator state. Categories the catalog lacks are skipped.
+// Furnishes every room by its type with realistic co-occurrence, furniture
+// first, then the clutter on and around it (pillows, books, cups, shoes,
+// pictures ...), with repetition (sets of chairs, several pictures);
+// deterministic for the generator state. Categories the catalog lacks are
+// skipped (make_catalog gives a Sweet Home 3D catalog primitive fallbacks).
 HouseLayout furnish(const FloorPlan& plan, const FurnitureCatalog& catalog, const FurnishConfig& config,
                     std::mt19937_64* rng);
+
+// The layout's objects whose item is a primitive fallback (recounted from
+// the objects, so it holds for layouts merged from several furnish() calls).
+int count_primitive_fallbacks(const HouseLayout& layout);
 
 }  // namespace stegnav::scene
