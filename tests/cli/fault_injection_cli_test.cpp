@@ -99,7 +99,9 @@ TEST_CASE("fault injection cli: a whole STEGNav run through a failing server com
   CHECK(episodes.size() == kTinySplitEpisodes);
   for (const nlohmann::json& episode : episodes) CHECK_FALSE(episode.at("crashed").get<bool>());
 
-  // the server failed 5 to 20 % of the requests, with every kind of fault
+  // the server failed 5 to 25 % of the requests, with every kind of fault:
+  // the mix's 11.5 % plus half the re-asks garbled (re-asks were 18 % of the
+  // requests on the cluttered tiny split: 1054 requests, 226 faults under ASan)
   INFO("requests " << c.requests << ", faults " << c.faults() << ": 500 " << c.server_error << ", 429 "
                    << c.rate_limited << ", slow " << c.slow << ", 502 " << c.garbage << ", dropped "
                    << c.dropped_fresh << " + " << c.dropped_reused << " on kept-alive connections, garbled "
@@ -109,7 +111,7 @@ TEST_CASE("fault injection cli: a whole STEGNav run through a failing server com
                    << " (after garbled " << c.reasks_after_garbled << "), max answer " << c.max_answer_ms << " ms");
   CHECK(c.unreadable == 0);
   CHECK(c.faults() >= 0.05 * c.requests);
-  CHECK(c.faults() <= 0.20 * c.requests);
+  CHECK(c.faults() <= 0.25 * c.requests);
   CHECK(c.server_error > 0);
   CHECK(c.rate_limited > 0);
   CHECK(c.slow > 0);
