@@ -7,6 +7,7 @@
 #include "goat_planner.hpp"
 #include "goat_targets.hpp"
 #include "stegnav/core/error.hpp"
+#include "stegnav/core/json_node.hpp"
 #include "stegnav/dataset/camera_rotation.hpp"
 
 namespace stegnav::dataset {
@@ -64,7 +65,14 @@ std::optional<AgentPose> draw_start(const GenerationScene& scene, int storey, co
     const std::optional<double> d0 = navmesh->distance_to_nearest(p, first_goal);
     if (!d0 || *d0 < config.min_start_distance_m) continue;
     const double yaw = std::uniform_real_distribution<double>(-180.0, 180.0)(*rng);
-    return AgentPose{p, camera_rotation_xyzw(yaw, 0.0)};
+    // as the file will hold it (5 decimals), so that the oracle verifies the
+    // start the evaluation reads: a step that grazes a wall can go either way
+    // for a start a few micrometres off
+    QuatXyzw rotation = camera_rotation_xyzw(yaw, 0.0);
+    for (double& c : rotation) c = round5(c);
+    const Vec3f written(static_cast<float>(round5(p.x())), static_cast<float>(round5(p.y())),
+                        static_cast<float>(round5(p.z())));
+    return AgentPose{written, rotation};
   }
   return std::nullopt;
 }
