@@ -56,6 +56,14 @@ int run_dataset(const Arguments& arguments) {
     const auto scenes_of = [&](size_t k) { return k < scenes.size() && scenes[k] != "-" ? scenes[k] : std::string(); };
     const dataset::SplitProfile real = dataset::profile_split(positionals[1], scenes_of(0));
     const dataset::SplitProfile synth = dataset::profile_split(positionals[2], scenes_of(1));
+    // what the reader ignores is reported, not fatal
+    for (const dataset::SplitProfile* p : {&real, &synth}) {
+      if (p->unmodelled_fields.empty()) continue;
+      std::string fields;
+      for (const auto& [field, count] : p->unmodelled_fields) fields += cat(fields.empty() ? "" : ", ", field, " (", count, ")");
+      std::fprintf(stderr, "warning: dataset compare: %s: fields not modelled, ignored: %s\n", p->path.c_str(),
+                   fields.c_str());
+    }
     if (json) {
       std::printf("%s\n", nlohmann::json{{"real", dataset::to_json(real)}, {"synth", dataset::to_json(synth)}}.dump().c_str());
     } else {

@@ -16,6 +16,7 @@
 #include "stegnav/core/strings.hpp"
 #include "stegnav/dataset/goat_io.hpp"
 #include "stegnav/dataset/split_layout.hpp"
+#include "stegnav/dataset/unmodelled_fields.hpp"
 #include "stegnav/dataset/text_file.hpp"
 #include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/scene_loader.hpp"
@@ -182,6 +183,7 @@ SplitProfile profile_split(const std::string& path, const std::string& scenes_di
       throw Error(cat(file_path, ": not a GOAT-Bench episode file (dataset compare reads GOAT-Bench splits)"));
     }
     const GoatFile file = goat_from_json(json, file_path);
+    for (const auto& [field, count] : unmodelled_fields(json)) p.unmodelled_fields[field] += count;
     // the file's goals: instances per scene, view points, storeys
     std::map<std::string, std::set<std::string>> instances_of_scene;
     std::map<std::string, std::vector<double>> heights_of_scene;
@@ -285,6 +287,7 @@ nlohmann::json to_json(const SplitProfile& p) {
   nlohmann::json modality = nlohmann::json::object();
   for (const auto& [m, s] : p.modality_share) modality[std::string(to_string(m))] = s;
   nlohmann::json j = {{"path", p.path},
+                      {"unmodelled_fields", p.unmodelled_fields},
                       {"scenes", p.scenes},
                       {"episodes", p.episodes},
                       {"subtasks", p.subtasks},

@@ -89,6 +89,50 @@ TEST_CASE("dataset cli: compare the real val_unseen files with a generated split
                                           " --scenes a --scenes b --scenes c");
   CHECK(three.exit_code == 1);
   CHECK(three.stderr_text.find("--scenes: at most two") != std::string::npos);
+  // every field of the real files is modelled: nothing reported
+  CHECK(r.at("unmodelled_fields").empty());
+  CHECK(result.stderr_text.find("fields not modelled") == std::string::npos);
+}
+
+TEST_CASE("dataset cli: compare reports the fields a split has that the reader does not model", "[cli]") {
+  const std::string real = source_dir() + "/../shared/reference/goat_bench/val_unseen";
+  if (!std::filesystem::is_directory(real + "/content")) {
+    WARN("GOAT-Bench reference files absent (" << real << "/content): test skipped");
+    return;
+  }
+  const TempDir dir;
+  std::string name;
+  for (const auto& entry : std::filesystem::directory_iterator(real + "/content")) {
+    if (entry.path().extension() == ".gz") name = entry.path().filename().string();
+  }
+  REQUIRE(!name.empty());
+  const CommandResult unzipped = run_command("gzip -dc " + shell_quote(real + "/content/" + name));
+  REQUIRE(unzipped.exit_code == 0);
+  nlohmann::json file = nlohmann::json::parse(unzipped.stdout_text);
+  // fields a newer release might add
+  file["info"] = {{"version", 2}};
+  for (nlohmann::json& episode : file.at("episodes")) episode["difficulty"] = "hard";
+  size_t instances = 0;
+  for (auto& [key, list] : file.at("goals").items()) {
+    for (nlohmann::json& instance : list) {
+      instance["object_name"] = "x";
+      ++instances;
+      if (!instance.at("view_points").empty()) instance.at("view_points")[0].at("agent_state")["sensor"] = 1;
+    }
+  }
+  std::filesystem::create_directories(dir.path("split/content"));
+  write_text(dir.path("split/content/extra.json"), file.dump());
+  const CommandResult result =
+      run_stegnav("dataset compare " + shell_quote(dir.path("split")) + " " + shell_quote(real) + " --json");
+  INFO(result.stderr_text);
+  REQUIRE(result.exit_code == 0);  // reported, not fatal
+  const nlohmann::json fields = nlohmann::json::parse(result.stdout_text).at("real").at("unmodelled_fields");
+  CHECK(fields.at("info") == 1);
+  CHECK(fields.at("episodes[].difficulty") == file.at("episodes").size());
+  CHECK(fields.at("goals.*[].object_name") == instances);
+  CHECK(fields.at("goals.*[].view_points[].agent_state.sensor").get<size_t>() >= 1);
+  CHECK(result.stderr_text.find("warning: dataset compare: ") != std::string::npos);
+  CHECK(result.stderr_text.find("fields not modelled, ignored: episodes[].difficulty (") != std::string::npos);
 }
 
 TEST_CASE("dataset cli: a bad path is one clear error", "[cli]") {

@@ -55,6 +55,8 @@ struct SplitProfile {
   Quartiles navigable_area_m2;        // of GOAT-Bench's navmesh
   Quartiles start_goal_geodesic_m;    // start to the nearest view point of the first subtask's goals
   size_t unreachable_first_goals = 0;  // episodes whose first goal the navmesh does not connect
+  // fields the reader ignores (unmodelled_fields.hpp), over every file
+  std::map<std::string, size_t> unmodelled_fields;
 };
 
 // Reads every GOAT-Bench episode file of `path` (a split folder or one file);
