@@ -48,6 +48,13 @@ GenerationScene::GenerationScene(const std::string& scene_dir, std::string scene
   choose_island(cells);
   measure_goals(std::move(objects), cells);
   view_seconds_ = seconds_since(views_start);
+  // each goal's storey once: its room's, else the one under its box
+  for (SceneGoal& goal : goals_) {
+    goal.storey = storey_at(goal.object->bounds_m.min_m.y());
+    for (const scene::RoomInfo& room : info_.rooms) {
+      if (room.region_id == goal.object->region_id) goal.storey = room.storey;
+    }
+  }
   if (goals_.empty()) throw Error(cat(base, ".glb: no object has a view point on the navigable floor"));
 }
 
@@ -106,12 +113,6 @@ int GenerationScene::storey_at(float y_m) const {
   return std::clamp(k, 0, info_.storeys - 1);
 }
 
-int GenerationScene::storey_of(const SceneGoal& goal) const {
-  for (const scene::RoomInfo& room : info_.rooms) {
-    if (room.region_id == goal.object->region_id) return room.storey;
-  }
-  return storey_at(goal.object->bounds_m.min_m.y());
-}
 
 const SceneGoal* GenerationScene::goal_of_object(std::uint32_t id) const {
   for (const SceneGoal& goal : goals_) {

@@ -34,6 +34,7 @@ struct SceneGoal {
   GoalObjectId id;                            // "<category>_<semantic id>"
   std::shared_ptr<const ObjectVisibility> visibility;
   std::vector<ViewPoint> view_points;         // best IoU first
+  int storey = 0;                             // its room's storey (GenerationScene::storey_of)
 };
 
 class GenerationScene {
@@ -64,7 +65,7 @@ class GenerationScene {
   // is the one whose floor is nearest below it (clamped), a goal's is its room's.
   int storeys() const { return info_.storeys; }
   int storey_at(float y_m) const;
-  int storey_of(const SceneGoal& goal) const;
+  int storey_of(const SceneGoal& goal) const { return goal.storey; }
   float floor_y(int storey) const { return static_cast<float>(storey * info_.storey_height_m); }
 
   double load_seconds() const { return load_seconds_; }         // mesh, scene info, navmesh
