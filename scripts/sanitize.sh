@@ -29,6 +29,8 @@ status=0
 # merge, report) runs under the sanitizers in the cli and unit tests, and
 # under ASan they would add some three minutes of a 30-minute CI budget
 echo "sanitize: $(ctest -N -LE system | sed -n 's/^Total Tests: //p') tests (one per stage executable; label system left out)"
-ctest --output-on-failure -j "${JOBS:-2}" --timeout 3600 -LE system || status=$?
+# four kills of the kill/resume test instead of ten: the same resume paths,
+# some four minutes less under ASan (STEGNAV_KILLS, tests/cli/kill_resume_cli_test.cpp)
+STEGNAV_KILLS="${STEGNAV_KILLS:-4}" ctest --output-on-failure -j "${JOBS:-2}" --timeout 3600 -LE system || status=$?
 echo "sanitize: tests took $(( $(date +%s) - built )) s (ctest exit $status)"
 exit $status

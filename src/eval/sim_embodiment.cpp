@@ -26,21 +26,12 @@ void SimEmbodiment::begin_subtask() {
 }
 
 void SimEmbodiment::record_seen(const sim::Frame& frame) {
-  // pixel count and depths per instance
-  std::unordered_map<std::uint32_t, std::vector<float>> depths;
-  const size_t n = frame.instance.pixel_count();
-  const std::uint32_t* ids = frame.instance.data();
-  const float* depth = frame.depth.data();
-  for (size_t i = 0; i < n; ++i) {
-    if (ids[i] != 0 && depth[i] > 0.0f) depths[ids[i]].push_back(depth[i]);
-  }
-  for (auto& [id, values] : depths) {
-    if (static_cast<int>(values.size()) < config_.min_visible_pixels) continue;
-    auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    if (*middle > config_.seen_max_depth_m) continue;
-    seen_subtask_.insert(id);
-    seen_episode_.insert(id);
+  seen_pixels_.group(frame.instance, frame.depth);
+  for (const InstancePixels& pixels : seen_pixels_.instances()) {
+    if (static_cast<int>(pixels.depth_end - pixels.depth_begin) < config_.min_visible_pixels) continue;
+    if (seen_pixels_.median_depth_m(pixels) > config_.seen_max_depth_m) continue;
+    seen_subtask_.insert(pixels.id);
+    seen_episode_.insert(pixels.id);
   }
 }
 

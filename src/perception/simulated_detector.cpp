@@ -3,48 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <opencv2/imgproc.hpp>
 
 #include "noise_rng.hpp"
 
 namespace stegnav::perception {
 namespace {
-
-// what one instance shows in the view
-struct VisibleInstance {
-  int area_px = 0;
-  Box2i box{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), 0, 0};
-  std::vector<float> depths_m;  // valid (non-zero) depths of its pixels
-};
-
-std::map<std::uint32_t, VisibleInstance> gather_instances(const InstanceImage& instance,
-                                                          const DepthImage& depth) {
-  std::map<std::uint32_t, VisibleInstance> out;
-  for (int y = 0; y < instance.height(); ++y) {
-    for (int x = 0; x < instance.width(); ++x) {
-      const std::uint32_t id = instance.at(x, y);
-      if (id == 0) continue;
-      VisibleInstance& v = out[id];
-      ++v.area_px;
-      v.box.x0 = std::min(v.box.x0, x);
-      v.box.y0 = std::min(v.box.y0, y);
-      v.box.x1 = std::max(v.box.x1, x + 1);
-      v.box.y1 = std::max(v.box.y1, y + 1);
-      const float d = depth.at(x, y);
-      if (d > 0.0f) v.depths_m.push_back(d);
-    }
-  }
-  return out;
-}
-
-// median of the valid depths; +inf when none is in sensor range
-double median_depth_m(std::vector<float>* depths_m) {
-  if (depths_m->empty()) return std::numeric_limits<double>::infinity();
-  auto middle = depths_m->begin() + depths_m->size() / 2;
-  std::nth_element(depths_m->begin(), middle, depths_m->end());
-  return *middle;
-}
 
 // The instance's pixels in `box`, eroded by erode_px. Erosion looks at the
 // pixels around the box (inside the frame), and the frame edge counts as
@@ -133,12 +97,14 @@ std::vector<Detection> SimulatedDetector::detect(const DetectorInput& input) {
   std::vector<Detection> out;
 
   // true objects: one noise stream per instance id
-  for (auto& [id, visible] : gather_instances(instance, *input.depth)) {
+  pixels_.group(instance, *input.depth);
+  for (const InstancePixels& visible : pixels_.instances()) {
+    const std::uint32_t id = visible.id;
     const auto category = input.instance_category->find(InstanceId{id});
     if (category == input.instance_category->end()) continue;
     if (detectable_set_.count(category->second) == 0) continue;  // structural or not in vocabulary
     NoiseRng rng(input.noise, id);
-    const double p = detection_probability(visible.area_px, median_depth_m(&visible.depths_m));
+    const double p = detection_probability(visible.area_px, pixels_.median_depth_m(visible));
     if (rng.uniform() >= p) continue;
     Detection detection;
     detection.category = draw_label(category->second, rng.uniform());

@@ -1,5 +1,5 @@
 // Kill and resume (issue 9, item 3b): `stegnav eval` killed with SIGKILL at
-// ten seeded random moments spread over an uninterrupted run's duration
+// ten (STEGNAV_KILLS) seeded random moments spread over an uninterrupted run's duration
 // (placed on the killed run's own progress: see below),
 // each kill followed by `stegnav eval ... --resume` (the next kill interrupts
 // the resumed run), then resumed to completion: no subtask or episode may be
@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -58,6 +59,17 @@ std::vector<nlohmann::json> whole_jsonl_lines(const std::string& path) {
 // in the one house: the shared tiny split's two episodes, so nothing is generated here
 constexpr size_t kEpisodes = 2;
 
+// Ten kills, or STEGNAV_KILLS (at least 3): scripts/sanitize.sh makes it
+// four, since under ASan each resumed run takes some 40 s and the resume
+// paths are the same at every kill (docs/hardening.md, "In CI").
+int kill_count() {
+  const char* text = std::getenv("STEGNAV_KILLS");
+  if (text == nullptr || *text == '\0') return 10;
+  const int kills = std::atoi(text);
+  REQUIRE(kills >= 3);
+  return kills;
+}
+
 }  // namespace
 
 TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose and duplicate nothing", "[cli][kill][long]") {
@@ -94,7 +106,7 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   // Each kill comes at a seeded fraction of the time the current run should
   // take: a resumed run redoes every episode not done, one after the other,
   // so that is the start plus those episodes' times in the uninterrupted
-  // run. The ten fractions are one from each tenth of (0, 0.8), in a seeded
+  // run. The fractions are one from each N-th of (0, 0.8) (N kills), in a seeded
   // order, so that the moments spread from the start (reading and rewriting
   // the files on --resume) to the appends after the last episode left.
   // Times are the killed run's CPU seconds (what the uninterrupted run
@@ -103,10 +115,11 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   // progress: one inside the i-th episode left (i > 0) waits for the run to
   // finish the episode before it (its episodes.jsonl line), then for the
   // part of episode i before the moment.
+  const int kills = kill_count();
   std::mt19937_64 random(91);
   std::vector<double> fractions;
-  for (int i = 0; i < 10; ++i) {
-    fractions.push_back(0.8 * (i + std::uniform_real_distribution<double>(0.0, 1.0)(random)) / 10.0);
+  for (int i = 0; i < kills; ++i) {
+    fractions.push_back(0.8 * (i + std::uniform_real_distribution<double>(0.0, 1.0)(random)) / kills);
   }
   std::shuffle(fractions.begin(), fractions.end(), random);
 
@@ -187,7 +200,7 @@ TEST_CASE("kill resume cli: ten kill -9 at random moments, each resumed, lose an
   const double last_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   INFO(log << last.stderr_text);
   REQUIRE(last.exit_code == 0);
-  CHECK(killed >= 8);  // a run faster than expected may finish before its kill
+  CHECK(killed >= kills - 2);  // a run faster than expected may finish before its kill
 
   // each subtask and episode exactly once
   std::multiset<SubtaskKey> subtasks;

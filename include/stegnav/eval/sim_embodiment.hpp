@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "stegnav/agent/embodiment.hpp"
+#include "stegnav/core/instance_pixels.hpp"
 #include "stegnav/perception/detection.hpp"
 #include "stegnav/sim/simulator.hpp"
 
@@ -74,6 +75,7 @@ class SimEmbodiment : public agent::Embodiment {
   long long views_rendered_ = 0;
   std::unique_ptr<sim::Renderer> look_renderer_;
   sim::Frame frame_;
+  InstancePixelGroups seen_pixels_;  // record_seen's buffers
   std::set<std::uint32_t> seen_subtask_;
   std::set<std::uint32_t> seen_episode_;
 };

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "stegnav/core/instance_pixels.hpp"
 #include "stegnav/perception/detection.hpp"
 #include "stegnav/perception/simulated_detector_config.hpp"
 
@@ -38,6 +39,7 @@ class SimulatedDetector : public Detector {
   SimulatedDetectorConfig config_;
   std::vector<std::string> detectable_;
   std::set<std::string> detectable_set_;
+  InstancePixelGroups pixels_;  // detect's buffers
 };
 
 }  // namespace stegnav::perception
