@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -109,6 +110,26 @@ std::uint64_t parse_seed(const std::string& text, const std::string& what) {
   } catch (const std::out_of_range&) {
     throw fail();
   }
+}
+
+int run_subcommand(const std::string& command, const std::vector<std::string>& arguments, const char* help,
+                   const std::vector<Subcommand>& subcommands) {
+  if (arguments.empty() || arguments[0] == "--help") {
+    std::printf("%s", help);
+    return arguments.empty() ? 2 : 0;
+  }
+  std::string names;
+  for (const Subcommand& sub : subcommands) {
+    names += cat(names.empty() ? "" : ", ", sub.name);
+    if (arguments[0] != sub.name) continue;
+    Args args(cat(command, " ", sub.name), std::vector<std::string>(arguments.begin() + 1, arguments.end()));
+    if (args.flag("--help")) {
+      std::printf("%s", help);
+      return 0;
+    }
+    return sub.run(args);
+  }
+  throw Error(cat(command, ": unknown subcommand '", arguments[0], "' (available: ", names, ")"));
 }
 
 double parse_number(const std::string& text, const std::string& what) {

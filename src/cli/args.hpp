@@ -47,6 +47,17 @@ class Args {
   std::vector<Item> items_;
 };
 
+// A command made of subcommands ("stegnav bench render ..."): with no
+// argument or --help it prints `help` (exit 2 or 0); the first argument names
+// the subcommand, which gets the rest (--help among them prints `help`); an
+// unknown one is an error listing those there are.
+struct Subcommand {
+  const char* name;
+  int (*run)(Args& args);
+};
+int run_subcommand(const std::string& command, const std::vector<std::string>& arguments, const char* help,
+                   const std::vector<Subcommand>& subcommands);
+
 double parse_number(const std::string& text, const std::string& what);
 // A non-negative integer below 2^64 in decimal digits; throws
 // "<what> = 'x': must be a non-negative integer" otherwise.

@@ -1,13 +1,13 @@
 // stegnav bench render: frames/s of the renderers side by side in one run.
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "stegnav/core/elapsed.hpp"
 #include "stegnav/core/json_fields.hpp"
 #include "stegnav/sim/renderer.hpp"
 #include "stegnav/sim/scene_loader.hpp"
@@ -41,12 +41,6 @@ struct Measurement {
   double cpu_ms_per_frame = 0.0;  // process CPU time a frame, all threads: robust to a busy machine
   int frames = 0;
 };
-
-double process_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> parts;
@@ -169,19 +163,7 @@ int bench_render(Args& args) {
 }  // namespace
 
 int run_bench(const Arguments& arguments) {
-  if (arguments.empty() || arguments[0] == "--help") {
-    std::printf("%s", kBenchHelp);
-    return arguments.empty() ? 2 : 0;
-  }
-  if (arguments[0] != "render") {
-    throw Error(cat("stegnav bench: unknown benchmark '", arguments[0], "' (available: render)"));
-  }
-  Args args("stegnav bench render", Arguments(arguments.begin() + 1, arguments.end()));
-  if (args.flag("--help")) {
-    std::printf("%s", kBenchHelp);
-    return 0;
-  }
-  return bench_render(args);
+  return run_subcommand("stegnav bench", arguments, kBenchHelp, {{"render", bench_render}});
 }
 
 }  // namespace stegnav::cli

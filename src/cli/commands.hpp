@@ -14,6 +14,7 @@ int run_geodesic(const Arguments& args);
 int run_navgrid(const Arguments& args);
 int run_navmesh(const Arguments& args);
 int run_bench(const Arguments& args);
+int run_perception(const Arguments& args);
 int run_gen_scenes(const Arguments& args);
 int run_scene_sheet(const Arguments& args);
 int run_dataset(const Arguments& args);

@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"navmesh", "bake a scene's Recast navmesh (or read its .navmesh), summarise it, write habitat-sim's file", stegnav::cli::run_navmesh},
     {"navgrid", "top-down picture of the navmesh: its islands, one storey or every one", stegnav::cli::run_navgrid},
     {"bench", "benchmarks (bench render: frames/s of the renderers)", stegnav::cli::run_bench},
+    {"perception", "perception bench: the detector scored as an open-vocabulary detector (AP, persistence, cost)", stegnav::cli::run_perception},
     {"gen-scenes", "generate furnished houses in HM3D's file layout", stegnav::cli::run_gen_scenes},
     {"scene-sheet", "contact sheet of a generated scene: map and rendered views", stegnav::cli::run_scene_sheet},
     {"dataset", "dataset stats / compare: what an episode split holds; two splits side by side", stegnav::cli::run_dataset},
