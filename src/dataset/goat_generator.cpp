@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "goat_planner.hpp"
@@ -53,9 +54,25 @@ std::vector<Vec3f> first_goal_points(const GoatTargets& targets, const Subtask& 
   return points;
 }
 
+// The start as the file will hold it (5 decimals), so that the oracle
+// verifies the start the evaluation reads: a step that grazes a wall can go
+// either way for a start a few micrometres off.
+AgentPose written_start(const Vec3f& p, double yaw_deg) {
+  QuatXyzw rotation = camera_rotation_xyzw(yaw_deg, 0.0);
+  for (double& c : rotation) c = round5(c);
+  const Vec3f written(static_cast<float>(round5(p.x())), static_cast<float>(round5(p.y())),
+                      static_cast<float>(round5(p.z())));
+  return AgentPose{written, rotation};
+}
+
+// A start on the episode's storey at least min_start_distance_m from the
+// first goal, not in a straight line to it when any of start_tries draws
+// allows (min_geodesic_to_euclidean); in a house where none does (a single
+// room), the first start far enough.
 std::optional<AgentPose> draw_start(const GenerationScene& scene, int storey, const std::vector<Vec3f>& first_goal,
                                     const GoatGeneratorConfig& config, sim::NavMeshQuery* navmesh,
                                     std::mt19937_64* rng) {
+  std::optional<AgentPose> straight;  // far enough, but in a straight line to the goal
   for (int attempt = 0; attempt < config.start_tries; ++attempt) {
     const std::optional<Vec3f> drawn = navmesh->random_point(rng, scene.island());
     if (!drawn) continue;
@@ -65,16 +82,12 @@ std::optional<AgentPose> draw_start(const GenerationScene& scene, int storey, co
     const std::optional<double> d0 = navmesh->distance_to_nearest(p, first_goal);
     if (!d0 || *d0 < config.min_start_distance_m) continue;
     const double yaw = std::uniform_real_distribution<double>(-180.0, 180.0)(*rng);
-    // as the file will hold it (5 decimals), so that the oracle verifies the
-    // start the evaluation reads: a step that grazes a wall can go either way
-    // for a start a few micrometres off
-    QuatXyzw rotation = camera_rotation_xyzw(yaw, 0.0);
-    for (double& c : rotation) c = round5(c);
-    const Vec3f written(static_cast<float>(round5(p.x())), static_cast<float>(round5(p.y())),
-                        static_cast<float>(round5(p.z())));
-    return AgentPose{written, rotation};
+    double euclidean = std::numeric_limits<double>::infinity();
+    for (const Vec3f& v : first_goal) euclidean = std::min(euclidean, static_cast<double>((v - p).norm()));
+    if (*d0 >= config.min_geodesic_to_euclidean * euclidean) return written_start(p, yaw);
+    if (!straight) straight = written_start(p, yaw);
   }
-  return std::nullopt;
+  return straight;
 }
 
 // Every subtask has a view point reachable from the start (a bug otherwise:
@@ -144,6 +157,9 @@ void GoatGeneratorConfig::validate() const {
   if (!(object_share >= 0 && description_share >= 0 && image_share >= 0) ||
       object_share + description_share + image_share <= 0) {
     throw Error("goat modality shares: must be >= 0 and not all 0");
+  }
+  if (!(min_geodesic_to_euclidean >= 0.0 && min_geodesic_to_euclidean <= 10.0)) {
+    throw Error(cat("goat.min_geodesic_to_euclidean = ", min_geodesic_to_euclidean, ": must be in [0, 10]"));
   }
 }
 

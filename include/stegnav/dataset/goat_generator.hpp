@@ -17,7 +17,9 @@
 //    GOAT-Bench, other storeys' included);
 //  - the start is a random point of the scene's island (uniform by area,
 //    NavMeshQuery::random_point) with a random yaw, at
-//    least min_start_distance_m (geodesic) from the first goal; every goal is
+//    least min_start_distance_m (geodesic) from the first goal, and not in a
+//    straight line to it where the house allows (min_geodesic_to_euclidean);
+//    every goal is
 //    on that island, so reachable;
 //  - with verify_with_oracle, the geodesic oracle (oracle.hpp) must solve
 //    the episode with the agent's discrete actions under the goat-official
@@ -41,6 +43,12 @@ struct GoatGeneratorConfig {
   double object_share = 0.37, description_share = 0.32, image_share = 0.31;  // val_unseen's mix
   int min_targets = 2, max_targets = 5;  // distinct categories an episode draws from
   double min_start_distance_m = 1.0;     // geodesic start -> first goal's nearest view point
+  // geodesic / Euclidean distance from the start to the first goal's nearest
+  // view point, at least this: a start in a straight line of sight of the
+  // goal is drawn again (the min_geo_to_euc_ratio of OVON's and GOAT-Bench's
+  // episode generators, 1.05), unless none of start_tries draws is (a house
+  // of one room); 0 turns it off
+  double min_geodesic_to_euclidean = 1.05;
   int start_tries = 200;                 // start nodes drawn for one draw of subtasks
   bool verify_with_oracle = true;        // keep only episodes the oracle solves
   OracleConfig oracle;                   // its body (GOAT-Bench's steps and turns) and stop distance
