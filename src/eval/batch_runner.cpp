@@ -124,6 +124,23 @@ void warn_recorded_failures(const dataset::GoatEpisode& e, const std::vector<res
   }
 }
 
+// One warning for each goal category the detector's vocabulary lacks: its
+// subtasks are recorded as failed with that reason (episode_runner.cpp).
+template <typename Jobs>
+void warn_out_of_vocabulary(const Jobs& jobs, const std::vector<std::string>& vocabulary) {
+  const std::set<std::string> known(vocabulary.begin(), vocabulary.end());
+  std::map<std::string, int> missing;
+  for (const auto& job : jobs) {
+    for (const dataset::Subtask& task : job.file->episodes[job.episode].tasks) {
+      if (known.count(task.object_category) == 0) ++missing[task.object_category];
+    }
+  }
+  for (const auto& [category, count] : missing) {
+    log_warn("goal category \"", category, "\" is not in the detector's vocabulary (detector.vocabulary): its ", count,
+             " subtasks are recorded as failed");
+  }
+}
+
 // The wall time and timed subtasks of the summary.json already in
 // `run_dir`, into `summary`; nothing when there is none or it cannot be
 // read (the summary is rewritten from the lines either way).
@@ -261,6 +278,7 @@ results::RunSummary run_evaluation(const EvalOptions& options) {
     subtasks_total += e.tasks.size();
     if (!store.episode_done(results::EpisodeKey{e.scene_id, e.episode_id.str()})) todo.push_back(job);
   }
+  warn_out_of_vocabulary(jobs, config.detector.vocabulary);
   ProgressReporter progress(jobs.size(), subtasks_total);
   size_t resumed_subtasks = 0;
   {

@@ -16,7 +16,6 @@
 #include "stegnav/dataset/ids.hpp"
 #include "stegnav/eval/error_analysis.hpp"
 #include "stegnav/eval/oracle_agent.hpp"
-#include "stegnav/perception/simulated_detector.hpp"
 #include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/scene_loader.hpp"
 
@@ -53,6 +52,7 @@ SceneResources load_scene_resources(const std::string& mesh_path, const sim::Nav
     vocabulary.insert(object.category);
   }
   r.vocabulary.assign(vocabulary.begin(), vocabulary.end());
+  r.scene_key = perception::scene_noise_key(std::filesystem::path(mesh_path).stem().string());
   // instance boxes from the render triangles (works for real HM3D too)
   const TriangleMesh& mesh = asset->mesh;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -115,7 +115,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
   EpisodeRun run;
   run.trace = nlohmann::json::array();
   sim::Simulator simulator(scene.caster, scene.navmesh, settings.simulator);
-  perception::SimulatedDetector detector(settings.detector, scene.vocabulary);
+  const std::unique_ptr<perception::Detector> detector = perception::make_detector(settings.detector);
   sim::AgentState start;
   start.position_m = episode.start.position_m;
   start.yaw_deg = yaw_deg_from_quat(quat_from_xyzw(episode.start.rotation_xyzw));
@@ -123,8 +123,8 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
   simulator.reset(start);
   EmbodimentConfig embodiment_config = settings.embodiment;
   embodiment_config.max_actions = settings.protocol.max_steps;
-  SimEmbodiment body(&simulator, scene.caster, &detector, &scene.instance_category, embodiment_config,
-                     settings.seed, input.episode_index);
+  SimEmbodiment body(&simulator, scene.caster, detector.get(), &scene.instance_category, embodiment_config,
+                     settings.seed, input.episode_index, scene.scene_key);
   // d0 and the stop distance as Habitat measures them: on the navmesh
   sim::NavMeshQuery geodesic(scene.navmesh);
   // image goals without their PNG, rendered from their camera as GOAT-Bench
@@ -173,10 +173,18 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
     body.begin_subtask();
     agent::SubtaskOutcome outcome;
     FailureEvidence evidence;
+    bool out_of_vocabulary = false;
     try {
       if (!std::isfinite(result.record.d0_m)) {
         throw Error(cat(dataset::episode_context(file, episode), "subtask ", t,
                         ": no view point of the goal is reachable from the start"));
+      }
+      if (std::find(settings.detector.vocabulary.begin(), settings.detector.vocabulary.end(), result.category) ==
+          settings.detector.vocabulary.end()) {
+        // the robot's detector cannot name it: failed, with that reason (the
+        // batch runner warns once a run)
+        out_of_vocabulary = true;
+        throw Error(cat("\"", result.category, "\" is not in the detector's vocabulary"));
       }
       Query query = make_query(file, episode, t, input.episode_dir, render_goal);
       if (query.modality == QueryModality::image) {
@@ -189,7 +197,7 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
       if (auto* oracle = dynamic_cast<OracleAgent*>(&agent)) oracle->prepare(&simulator, goals);
       outcome = agent.run_subtask(query, body);
     } catch (const Error& e) {
-      result.crashed = true;
+      result.crashed = !out_of_vocabulary;
       result.failure_reason = e.what();
     }
     result.record.steps = body.actions();
@@ -238,8 +246,8 @@ EpisodeRun run_goat_episode(const SceneResources& scene, const EpisodeInput& inp
       evidence.target_category = result.category;
       evidence.stop_distance_m = result.record.stop_distance_m;
       const FailureCause cause = classify_failure(evidence);
-      result.error_category = cause.category;
-      if (!result.crashed) result.failure_reason = cause.reason;
+      result.error_category = out_of_vocabulary ? results::ErrorCategory::target_grounding_failure : cause.category;
+      if (!result.crashed && !out_of_vocabulary) result.failure_reason = cause.reason;
     } else {
       reached_before.insert(targets.begin(), targets.end());
     }

@@ -9,9 +9,10 @@ namespace stegnav::eval {
 
 SimEmbodiment::SimEmbodiment(sim::Simulator* simulator, sim::RayCasterPtr caster, perception::Detector* detector,
                              const std::unordered_map<perception::InstanceId, std::string>* instance_category,
-                             EmbodimentConfig config, std::uint64_t seed, std::uint64_t episode_index)
+                             EmbodimentConfig config, std::uint64_t seed, std::uint64_t episode_index,
+                             std::uint64_t scene_key)
     : simulator_(simulator), detector_(detector), instance_category_(instance_category), config_(config),
-      seed_(seed), episode_index_(episode_index) {
+      seed_(seed), episode_index_(episode_index), scene_key_(scene_key) {
   STEGNAV_CHECK(simulator_ != nullptr && detector_ != nullptr && instance_category_ != nullptr,
                 "SimEmbodiment needs a simulator, a detector and the category map");
   sim::RenderConfig render = simulator_->config().render;
@@ -45,7 +46,8 @@ View SimEmbodiment::make_view(const Camera& camera, const sim::Frame& frame, std
   input.depth = &frame.depth;
   input.instance = &frame.instance;
   input.instance_category = instance_category_;
-  input.noise = perception::NoiseKey{seed_, episode_index_, step_counter_, view_index};
+  input.camera = &view.camera;
+  input.noise = perception::NoiseKey{seed_, episode_index_, step_counter_, view_index, scene_key_};
   view.detections = detector_->detect(input);
   record_seen(frame);
   ++views_rendered_;
@@ -60,7 +62,8 @@ std::vector<Detection> SimEmbodiment::detect_in(const Camera& camera) {
   input.depth = &frame.depth;
   input.instance = &frame.instance;
   input.instance_category = instance_category_;
-  input.noise = perception::NoiseKey{seed_, episode_index_, 0xFFFFFFFFu, 0};
+  input.camera = &camera;
+  input.noise = perception::NoiseKey{seed_, episode_index_, 0xFFFFFFFFu, 0, scene_key_};
   return detector_->detect(input);
 }
 

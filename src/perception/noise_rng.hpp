@@ -4,6 +4,7 @@
 // whose output differs between standard libraries), and no global state.
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 
 #include "stegnav/perception/detection.hpp"
 
@@ -16,6 +17,13 @@ inline std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// splitmix64 folded over the values, in order.
+inline std::uint64_t mix_keys(std::initializer_list<std::uint64_t> values) {
+  std::uint64_t h = 0x6a09e667f3bcc909ULL;
+  for (std::uint64_t v : values) h = splitmix64(h ^ v);
+  return h;
+}
+
 class NoiseRng {
  public:
   // One stream per (key, stream): `stream` separates instances and the
@@ -25,6 +33,14 @@ class NoiseRng {
     h = splitmix64(h ^ key.episode);
     h = splitmix64(h ^ ((static_cast<std::uint64_t>(key.step) << 32) | key.view));
     state_ = splitmix64(h ^ stream);
+  }
+
+  // A stream from a hash of its own (mix_keys): for what is drawn once per
+  // scene, instance or pair rather than per view.
+  static NoiseRng from_hash(std::uint64_t hash) {
+    NoiseRng rng;
+    rng.state_ = hash;
+    return rng;
   }
 
   // uniform in [0, 1)
@@ -48,6 +64,7 @@ class NoiseRng {
   }
 
  private:
+  NoiseRng() = default;
   std::uint64_t state_ = 0;
 };
 

@@ -76,11 +76,28 @@ void add_reported(std::vector<Cell>* row, const ReportedScores& scores) {
   row->push_back(Cell::of(reported(scores.spl)));
 }
 
-// "profile paper; protocol paper (success within 1.0 m)"
+// The simulated detector a run used: its config's detector.model; a run
+// from before the model field (issue 20) had the detector now called
+// "oracle-masks".
+std::string detector_model(const TableRun& run) {
+  const nlohmann::json& config = run.manifest.config;
+  if (config.contains("detector") && config.at("detector").is_object() && config.at("detector").contains("model") &&
+      config.at("detector").at("model").is_string()) {
+    return config.at("detector").at("model").get<std::string>();
+  }
+  return "oracle-masks";
+}
+
+std::string detector_label(const std::string& model) {
+  return model == "oracle-masks" ? "oracle-masks (ablation: true masks, errors drawn anew each view)" : model;
+}
+
+// "profile paper; detector calibrated; protocol paper (success within 1.0 m)"
 std::string run_conditions(const std::vector<TableRun>& runs) {
-  std::set<std::string> profiles, protocols;
+  std::set<std::string> profiles, protocols, detectors;
   for (const TableRun& run : runs) {
     profiles.insert(run.manifest.profile.empty() ? "(none)" : run.manifest.profile);
+    detectors.insert(detector_label(detector_model(run)));
     const dataset::SuccessProtocol& p = run.summary.metrics.protocol;
     protocols.insert(cat(p.name, " (success within ", reported(p.success_distance_m), " m, ", p.max_steps,
                          " actions a subtask)"));
@@ -90,7 +107,7 @@ std::string run_conditions(const std::vector<TableRun>& runs) {
     for (const std::string& part : parts) text += (text.empty() ? "" : ", ") + part;
     return text;
   };
-  return cat("Runs: profile ", join(profiles), "; protocol ", join(protocols), ".");
+  return cat("Runs: profile ", join(profiles), "; detector ", join(detectors), "; protocol ", join(protocols), ".");
 }
 
 // the sweep config a run is, by its ablation or its folder's name; -1 if none

@@ -526,18 +526,19 @@ TEST_CASE("bad input: a full disk stops eval with one line, keeps the written li
   const House& h = house();
   TempDir dir("stegnav-bad-disk");
   const std::string disk = dir.path("disk");
-  // a 1 MiB tmpfs with 24 KiB (six 4 KiB pages) left (the filler is the
-  // space freed later): the manifest, which names every setting and data
-  // file, takes three pages, the first episode's lines three more (its
-  // subtask lines are just over 4 KiB), and the second's do not fit; without
-  // mount rights, a 12 KiB file-size limit instead (the manifest fits under it)
+  // a 1 MiB tmpfs with 36 KiB (nine 4 KiB pages) left (the filler is the
+  // space freed later): the manifest, which names every setting (the
+  // detector's vocabulary and tables among them) and data file, takes six
+  // pages (20.6 KB), the first episode's lines three more (its subtask lines
+  // are just over 4 KiB), and the second's do not fit; without mount rights,
+  // a 24 KiB file-size limit instead (the manifest fits under it)
   Tmpfs tmpfs(disk, "size=1m");
   const std::string filler = disk + "/filler";
   std::string limit;  // the shell prefix that makes writes fail
   if (tmpfs.mounted()) {
-    write_text(filler, std::string(1000 * 1024, '\0'));
+    write_text(filler, std::string(988 * 1024, '\0'));
   } else {
-    limit = "trap '' XFSZ; ulimit -f 12; ";
+    limit = "trap '' XFSZ; ulimit -f 24; ";
   }
   auto limited = [&](const std::string& arguments) {
     return run_command("bash -c " + shell_quote(limit + stegnav_in_source_command(arguments)));

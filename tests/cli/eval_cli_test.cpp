@@ -112,12 +112,12 @@ TEST_CASE("eval cli: a STEGNav run writes the result files the issue lists", "[c
 
   // --resume refuses another setting of any section, naming the field
   const std::string changed = out_dir.root() + "/changed.json";
-  write_json(changed, default_config_with({{"detector", {{"false_positives_per_view", 0.2}}}}));
+  write_json(changed, default_config_with({{"detector", {{"calibrated", {{"false_positive_cell_rate", 0.2}}}}}}));
   const CommandResult other_config = stegnav_in_source(eval_command(out, "--max-episodes 1 --resume") +
                                                        " --config " + shell_quote(changed));
   CHECK(other_config.exit_code == 1);
-  CHECK(other_config.stderr_text == "stegnav eval: error: --resume: detector.false_positives_per_view is 0.2 here "
-                                    "but 0.1 in " + out + "/manifest.json\n");
+  CHECK(other_config.stderr_text == "stegnav eval: error: --resume: detector.calibrated.false_positive_cell_rate is 0.2 "
+                                    "here but 0.04 in " + out + "/manifest.json\n");
   // ... and a data file whose bytes changed (a prompt of another data root)
   const std::string data = out_dir.root() + "/data";
   std::filesystem::create_directories(data);

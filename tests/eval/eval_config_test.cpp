@@ -109,7 +109,10 @@ TEST_CASE("eval config: what the manifest writes reads back to the same config, 
   CHECK(j.at("agent_config").at("planner").at("start_search_radius_m") == 0.5);
   CHECK(j.at("agent_config").at("arrive_distance_m") == 0.6);
   CHECK(j.at("agent_config").at("scene_graph").at("projection").at("stride_px") == 2);
-  CHECK(j.at("detector").at("confusions").at("table").at("desk") == 0.1);
+  CHECK(j.at("detector").at("model") == "calibrated");
+  CHECK(j.at("detector").at("calibrated").at("confusions").at("table").at("desk") == 0.08);
+  CHECK(j.at("detector").at("oracle_masks").at("confusions").at("table").at("desk") == 0.1);
+  CHECK(j.at("detector").at("vocabulary").size() == perception::default_vocabulary().size());
   CHECK(j.at("vlm").at("retries").at("max_retries") == 4);
   CHECK(j.at("vlm").at("offline").at("navigation").at("revisit_penalty").is_number());
 }
@@ -129,8 +132,8 @@ TEST_CASE("eval config: --resume refuses a change in any section, naming the fie
       {"navmesh.agent_radius_m", [](EvalConfig* c) { c->navmesh.agent_radius_m = 0.2; }},
       {"body.allow_sliding", [](EvalConfig* c) { c->simulator.body.allow_sliding = true; }},
       {"embodiment.max_actions", [](EvalConfig* c) { c->embodiment.max_actions = 400; }},
-      {"detector.false_positives_per_view", [](EvalConfig* c) { c->detector.false_positives_per_view = 0.2; }},
-      {"detector.confusions.chair.stool", [](EvalConfig* c) { c->detector.confusions["chair"]["stool"] = 0.2; }},
+      {"detector.oracle_masks.false_positives_per_view", [](EvalConfig* c) { c->detector.oracle_masks.false_positives_per_view = 0.2; }},
+      {"detector.calibrated.confusions.chair.stool", [](EvalConfig* c) { c->detector.calibrated.confusions["chair"]["stool"] = 0.2; }},
       {"agent_config.ablation", [](EvalConfig* c) { c->stegnav.ablation = agent::parse_ablation("sg"); }},
       {"agent_config.arrive_distance_m", [](EvalConfig* c) { c->stegnav.arrive_distance_m = 0.5; }},
       {"agent_config.object_commit_segments", [](EvalConfig* c) { c->stegnav.object_commit_segments = 3; }},

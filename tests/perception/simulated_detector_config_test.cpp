@@ -16,14 +16,12 @@ SimulatedDetectorConfig parse_detector_config(const char* text) {
 TEST_CASE("simulated detector config reads fields over the defaults", "[perception]") {
   const SimulatedDetectorConfig config = parse_detector_config(R"({
     "miss_rate": 0.1, "erode_px": 4, "false_positives_per_view": 0.25,
-    "structural_categories": ["wall"],
     "confusions": {"chair": {"stool": 0.3}}
   })");
   CHECK(config.miss_rate == 0.1);
   CHECK(config.erode_px == 4);
   CHECK(config.false_positives_per_view == 0.25);
   CHECK(config.area_half_px == SimulatedDetectorConfig{}.area_half_px);
-  CHECK(config.structural_categories == std::vector<std::string>{"wall"});
   REQUIRE(config.confusions.size() == 1);
   CHECK(config.confusions.at("chair").at("stool") == 0.3);
 

@@ -106,7 +106,8 @@ TEST_CASE("tables: main results, errors and figures from hand-made run folders",
   CHECK_THAT(md, Catch::Contains(row_b));
   CHECK_THAT(md, Catch::Contains("| STEGNav | paper (reported) | ✓ | 66.3 | 39.7 |"));
   CHECK_THAT(md, Catch::Contains("| Method | Source | Training-free | Overall SR | Overall SPL | Object SR |"));
-  CHECK_THAT(md, Catch::Contains("profile paper; protocol paper (success within 1.0 m"));
+  CHECK_THAT(md, Catch::Contains("profile paper; detector oracle-masks (ablation: true masks, errors drawn anew each view); "
+                                  "protocol paper (success within 1.0 m"));
 
   const std::string csv = read_text(dir.path("tables/main_results.csv"));
   CHECK_THAT(csv, Catch::Contains("\nstegnav (full),a,yes,60.0,46.0,50.0,25.0,100.0,100.0,50.0,40.0\n"));

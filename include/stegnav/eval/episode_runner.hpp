@@ -15,7 +15,7 @@
 #include "stegnav/dataset/metrics.hpp"
 #include "stegnav/eval/sim_embodiment.hpp"
 #include "stegnav/results/subtask_result.hpp"
-#include "stegnav/perception/simulated_detector_config.hpp"
+#include "stegnav/perception/detector_config.hpp"
 #include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/simulator.hpp"
 #include "stegnav/vlm/client.hpp"
@@ -30,6 +30,7 @@ struct SceneResources {
   std::string navmesh_file;                        // the .navmesh read; empty when baked
   std::unordered_map<perception::InstanceId, std::string> instance_category;
   std::vector<std::string> vocabulary;                // categories of the scene
+  std::uint64_t scene_key = 0;                        // the detector's NoiseKey::scene (scene_noise_key of the file stem)
   std::map<std::uint32_t, Box3f> object_boxes;        // non-structural instances' boxes (error analysis)
   double area_m2 = 0.0;                               // horizontal bounding-box area (the budget B)
 };
@@ -42,7 +43,7 @@ SceneResources load_scene_resources(const std::string& mesh_path, const sim::Nav
 struct EpisodeSettings {
   sim::SimulatorConfig simulator;                  // the agent's camera and body
   double camera_pitch_deg = -30.0;                 // camera tilt at the episode start (paper: -30)
-  perception::SimulatedDetectorConfig detector;
+  perception::DetectorConfig detector;
   EmbodimentConfig embodiment;
   dataset::SuccessProtocol protocol;
   std::uint64_t seed = 0;

@@ -10,7 +10,7 @@
 
 #include "stegnav/agent/agent_config.hpp"
 #include "stegnav/eval/sim_embodiment.hpp"
-#include "stegnav/perception/simulated_detector_config.hpp"
+#include "stegnav/perception/detector_config.hpp"
 #include "stegnav/sim/navmesh.hpp"
 #include "stegnav/sim/simulator.hpp"
 #include "stegnav/vlm/vlm_config.hpp"
@@ -31,7 +31,7 @@ struct EvalConfig {
   // a warning), "bake" always bakes.
   sim::NavMeshSettings navmesh;
   std::string navmesh_source = "auto";
-  perception::SimulatedDetectorConfig detector;
+  perception::DetectorConfig detector;
   EmbodimentConfig embodiment;
   agent::StegnavConfig stegnav;
   vlm::VlmConfig vlm;

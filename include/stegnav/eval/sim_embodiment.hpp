@@ -38,7 +38,7 @@ class SimEmbodiment : public agent::Embodiment {
   // `caster` renders the look-around views (the simulator's own scene).
   SimEmbodiment(sim::Simulator* simulator, sim::RayCasterPtr caster, perception::Detector* detector,
                 const std::unordered_map<perception::InstanceId, std::string>* instance_category,
-                EmbodimentConfig config, std::uint64_t seed, std::uint64_t episode_index);
+                EmbodimentConfig config, std::uint64_t seed, std::uint64_t episode_index, std::uint64_t scene_key = 0);
 
   Observation look_around(int count, double spacing_deg) override;
   Observation execute(Action action) override;
@@ -69,6 +69,7 @@ class SimEmbodiment : public agent::Embodiment {
   EmbodimentConfig config_;
   std::uint64_t seed_;
   std::uint64_t episode_index_;
+  std::uint64_t scene_key_;
   std::uint32_t step_counter_ = 0;
   int actions_ = 0;
   bool stopped_ = false;

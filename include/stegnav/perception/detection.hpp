@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "stegnav/core/camera.hpp"
 #include "stegnav/core/detection.hpp"
 #include "stegnav/core/image.hpp"
 
@@ -28,7 +29,18 @@ struct NoiseKey {
   std::uint64_t episode = 0;  // episode index
   std::uint32_t step = 0;     // high-level step in the episode
   std::uint32_t view = 0;     // view (heading) index within the step
+  // the scene (a hash of its id): what persists in a scene across views and
+  // episodes (an instance's detectability, its look-alike label, a false
+  // positive on a wall) is drawn from (seed, scene, instance)
+  std::uint64_t scene = 0;
 };
+
+// NoiseKey::scene for a scene id (FNV-1a of the id, e.g. the mesh file's stem).
+inline std::uint64_t scene_noise_key(const std::string& scene_id) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : scene_id) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
 
 // One view handed to a detector. The pointers are borrowed for the call.
 // instance and instance_category are ground truth: only the eval side fills
@@ -36,6 +48,10 @@ struct NoiseKey {
 struct DetectorInput {
   const RgbImage* rgb = nullptr;      // the view's colour image
   const DepthImage* depth = nullptr;  // z-depth (in metres), 0 = no hit
+  // the view's camera (intrinsics and pose): the agent knows it too; the
+  // simulated detector needs it for angular sizes and to anchor false
+  // positives in the world
+  const Camera* camera = nullptr;
   const InstanceImage* instance = nullptr;  // simulated detector only
   const std::unordered_map<InstanceId, std::string>* instance_category = nullptr;  // simulated only
   NoiseKey noise;                     // simulated detector only

@@ -37,7 +37,9 @@ struct SimulatedDetectorConfig {
   double false_positive_max_size = 0.3;    // box side as a share of the image side, [min, 1]
   double false_positive_confidence_min = 0.1;  // scores drawn uniformly in [min, max]
   double false_positive_confidence_max = 0.5;
-  // categories never detected nor used as false-positive labels
+  // categories never detected nor used as false-positive labels: not a JSON
+  // field of its own, make_detector sets it from the detector section's
+  // structural_categories (detector_config.hpp)
   std::vector<std::string> structural_categories = {"wall", "floor", "ceiling"};
   // true category -> {reported category -> probability}; each row sums to <= 1
   std::map<std::string, std::map<std::string, double>> confusions = default_confusions();
@@ -64,7 +66,6 @@ struct SimulatedDetectorConfig {
     a->field("false_positive_max_size", &false_positive_max_size);
     a->field("false_positive_confidence_min", &false_positive_confidence_min);
     a->field("false_positive_confidence_max", &false_positive_confidence_max);
-    a->field("structural_categories", &structural_categories);
     if constexpr (Archive::kReading) {
       read_confusion_table(&a->fields(), &confusions);
     } else {
