@@ -72,7 +72,7 @@ struct CalibratedDetectorConfig {
   // a spot's confidence logit, drawn once (mean, sd), then per view + N(0, confidence_sd)
   double false_positive_confidence_mean = -1.0;
   double false_positive_confidence_sd = 0.7;      // >= 0
-  double false_positive_sample_deg = 1.0;         // pixels sampled this far apart to find spots (degrees), > 0
+  double false_positive_sample_deg = 2.0;         // pixels sampled this far apart to find spots (degrees), > 0
 
   static std::map<std::string, std::map<std::string, double>> default_confusions();
   static std::map<std::string, double> default_false_positive_labels();
